@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.20)
+project(granular_layer VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Pinned numbers must not depend on value-changing optimisations: no -ffast-math,
+# and no fused multiply-add contraction, so the bits are the same on every x86-64.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+
+add_subdirectory(model)
+add_subdirectory(experiments)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

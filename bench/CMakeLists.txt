@@ -1,0 +1,1 @@
+# benchmark: added below

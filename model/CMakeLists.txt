@@ -1,0 +1,8 @@
+# The model library: one header per concept, physics kernels as pure functions.
+file(GLOB model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(granular_model STATIC ${model_sources})
+target_include_directories(granular_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(granular_model PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus
+                      ${HDF5_C_LIBRARIES})
+target_include_directories(granular_model PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(granular_model PUBLIC EIGEN_DONT_PARALLELIZE)

@@ -1,0 +1,88 @@
+#include "model/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/units.hpp"
+
+namespace granular {
+
+CellGrid::CellGrid(double box, double min_side, double z_floor, double z_ceiling, std::size_t particles)
+    : z_floor_(z_floor) {
+  nx_ = ny_ = std::max(1, static_cast<std::int32_t>(std::floor(box / min_side)));
+  side_x_ = side_y_ = box / nx_;
+  side_z_ = min_side;
+  nz_ = std::max(3, static_cast<std::int32_t>(std::ceil((z_ceiling - z_floor) / side_z_)));
+  head_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_, -1);
+  next_.assign(particles, -1);
+  prev_.assign(particles, -1);
+}
+
+std::int32_t CellGrid::cell_of(const Vec3& r) const {
+  const auto clamp_floor = [](double u, std::int32_t n) {
+    return static_cast<std::int32_t>(std::clamp(std::floor(u), 0.0, static_cast<double>(n - 1)));
+  };
+  return index(clamp_floor(r.x() / side_x_, nx_), clamp_floor(r.y() / side_y_, ny_),
+               clamp_floor((r.z() - z_floor_) / side_z_, nz_));
+}
+
+std::int32_t CellGrid::neighbour(std::int32_t cell, Direction d) const {
+  switch (d) {
+    case x_down: return cell - 1;
+    case x_up: return cell + 1;
+    case y_down: return cell - nx_;
+    case y_up: return cell + nx_;
+    case z_down: return cell - nx_ * ny_;
+    case z_up: return cell + nx_ * ny_;
+  }
+  return cell;
+}
+
+CellGrid::Crossing CellGrid::next_crossing(std::int32_t cell, const Vec3& r, const Vec3& v) const {
+  const auto [cx, cy, cz] = coords(cell);
+  Crossing best;
+  const auto consider = [&best](double t, Direction d) {
+    if (t < best.time) best = {std::max(t, 0.0), d};
+  };
+  // Linear faces: a face on the box wall is no crossing (the wall comes first).
+  if (v.x() > 0.0 && cx < nx_ - 1) consider(((cx + 1) * side_x_ - r.x()) / v.x(), x_up);
+  if (v.x() < 0.0 && cx > 0) consider((cx * side_x_ - r.x()) / v.x(), x_down);
+  if (v.y() > 0.0 && cy < ny_ - 1) consider(((cy + 1) * side_y_ - r.y()) / v.y(), y_up);
+  if (v.y() < 0.0 && cy > 0) consider((cy * side_y_ - r.y()) / v.y(), y_down);
+  // Parabolic faces: up through the top if the apex reaches it, else down through the bottom.
+  const double top = layer_top(cz);
+  bool leaves_through_top = false;
+  if (std::isfinite(top) && v.z() > 0.0) {
+    const double rise = std::max(top - r.z(), 0.0);
+    const double disc = v.z() * v.z() - 2.0 * gravity * rise;
+    if (disc >= 0.0) {
+      consider(2.0 * rise / (v.z() + std::sqrt(disc)), z_up);
+      leaves_through_top = true;
+    }
+  }
+  const double bottom = layer_bottom(cz);
+  if (!leaves_through_top && std::isfinite(bottom)) {
+    // The positive root of g t^2/2 - vz t - drop = 0, in the form without cancellation.
+    const double drop = std::max(r.z() - bottom, 0.0);
+    const double root = std::sqrt(v.z() * v.z() + 2.0 * gravity * drop);
+    if (v.z() > 0.0) consider((v.z() + root) / gravity, z_down);
+    else consider(root - v.z() > 0.0 ? 2.0 * drop / (root - v.z()) : 0.0, z_down);
+  }
+  return best;
+}
+
+void CellGrid::insert(std::int32_t p, std::int32_t cell) {
+  prev_[p] = -1;
+  next_[p] = head_[cell];
+  if (head_[cell] >= 0) prev_[head_[cell]] = p;
+  head_[cell] = p;
+}
+
+void CellGrid::remove(std::int32_t p, std::int32_t cell) {
+  if (prev_[p] >= 0) next_[prev_[p]] = next_[p];
+  else head_[cell] = next_[p];
+  if (next_[p] >= 0) prev_[next_[p]] = prev_[p];
+  prev_[p] = next_[p] = -1;
+}
+
+}  // namespace granular

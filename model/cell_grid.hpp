@@ -1,0 +1,94 @@
+#pragma once
+// The neighbour grid: cubic-ish cells no smaller than the largest diameter, so a
+// sphere can touch only spheres in its own and the 26 adjacent cells, and each
+// cell keeps a doubly linked list of its spheres. Columns cover the box exactly
+// (side L / floor(L / d_max)); layers start below the plate's lowest point, and
+// the top layer is open upward, so a sphere thrown arbitrarily high stays in the
+// grid (in the top layer) without growing it. Crossing a cell face is an event
+// (cell_cross), predicted here: linear in x and y, a parabola in z.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "model/vec3.hpp"
+
+namespace granular {
+
+class CellGrid {
+ public:
+  enum Direction : std::int32_t { x_down = 0, x_up, y_down, y_up, z_down, z_up };
+
+  struct Crossing {
+    double time = std::numeric_limits<double>::infinity();  // after the sphere's time stamp
+    Direction direction = x_down;
+  };
+
+  CellGrid() = default;
+  // box: side L; min_side: the largest diameter; z_floor: below any sphere centre;
+  // z_ceiling: where the open top layer begins.
+  CellGrid(double box, double min_side, double z_floor, double z_ceiling, std::size_t particles);
+
+  [[nodiscard]] std::int32_t cell_of(const Vec3& r) const;
+  [[nodiscard]] std::array<std::int32_t, 3> coords(std::int32_t cell) const {
+    return {cell % nx_, (cell / nx_) % ny_, cell / (nx_ * ny_)};
+  }
+  [[nodiscard]] std::int32_t index(std::int32_t ix, std::int32_t iy, std::int32_t iz) const {
+    return (iz * ny_ + iy) * nx_ + ix;
+  }
+  [[nodiscard]] std::int32_t neighbour(std::int32_t cell, Direction d) const;
+
+  // The face-crossing time of a sphere at r with velocity v (at its own time
+  // stamp) in `cell`; faces on the box walls, below the lowest layer and above
+  // the top layer are not crossings.
+  [[nodiscard]] Crossing next_crossing(std::int32_t cell, const Vec3& r, const Vec3& v) const;
+
+  void insert(std::int32_t particle, std::int32_t cell);
+  void remove(std::int32_t particle, std::int32_t cell);
+  [[nodiscard]] std::int32_t first(std::int32_t cell) const { return head_[cell]; }
+  [[nodiscard]] std::int32_t next(std::int32_t particle) const { return next_[particle]; }
+
+  // Calls f(j) for every sphere j in the 27 cells around `cell` (including `cell`).
+  template <class F>
+  void for_each_neighbour(std::int32_t cell, F&& f) const {
+    const auto [cx, cy, cz] = coords(cell);
+    const std::int32_t x0 = cx > 0 ? cx - 1 : 0, x1 = cx < nx_ - 1 ? cx + 1 : cx;
+    const std::int32_t y0 = cy > 0 ? cy - 1 : 0, y1 = cy < ny_ - 1 ? cy + 1 : cy;
+    const std::int32_t z0 = cz > 0 ? cz - 1 : 0, z1 = cz < nz_ - 1 ? cz + 1 : cz;
+    for (std::int32_t iz = z0; iz <= z1; ++iz)
+      for (std::int32_t iy = y0; iy <= y1; ++iy)
+        for (std::int32_t ix = x0; ix <= x1; ++ix)
+          for (std::int32_t j = head_[index(ix, iy, iz)]; j >= 0; j = next_[j]) f(j);
+  }
+
+  [[nodiscard]] std::int32_t nx() const { return nx_; }
+  [[nodiscard]] std::int32_t ny() const { return ny_; }
+  [[nodiscard]] std::int32_t nz() const { return nz_; }
+  [[nodiscard]] double side_x() const { return side_x_; }
+  [[nodiscard]] double side_y() const { return side_y_; }
+  [[nodiscard]] double side_z() const { return side_z_; }
+  [[nodiscard]] double z_floor() const { return z_floor_; }
+  // Bottom of layer iz (the lowest layer is open downward: -infinity).
+  [[nodiscard]] double layer_bottom(std::int32_t iz) const {
+    return iz == 0 ? -std::numeric_limits<double>::infinity() : z_floor_ + iz * side_z_;
+  }
+  [[nodiscard]] double layer_top(std::int32_t iz) const {
+    return iz == nz_ - 1 ? std::numeric_limits<double>::infinity() : z_floor_ + (iz + 1) * side_z_;
+  }
+  [[nodiscard]] bool on_wall_x(std::int32_t cell) const {
+    const auto c = coords(cell);
+    return c[0] == 0 || c[0] == nx_ - 1;
+  }
+  [[nodiscard]] bool on_wall_y(std::int32_t cell) const {
+    const auto c = coords(cell);
+    return c[1] == 0 || c[1] == ny_ - 1;
+  }
+  [[nodiscard]] std::size_t cells() const { return head_.size(); }
+
+ private:
+  std::int32_t nx_ = 1, ny_ = 1, nz_ = 1;
+  double side_x_ = 1.0, side_y_ = 1.0, side_z_ = 1.0, z_floor_ = 0.0;
+  std::vector<std::int32_t> head_, next_, prev_;
+};
+
+}  // namespace granular

@@ -1,0 +1,37 @@
+#pragma once
+// The spheres, with delayed states: each sphere stores its position, velocity
+// and spin at its own time stamp `time`, and is brought forward (flight.hpp)
+// only when it takes part in an event.
+#include <cstdint>
+#include <vector>
+
+#include "model/flight.hpp"
+#include "model/vec3.hpp"
+
+namespace granular {
+
+struct Particle {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 spin = Vec3::Zero();
+  double time = 0.0;  // the time stamp of the state above
+  double radius = 0.5;
+  double inv_mass = 1.0;
+  double inv_inertia = 10.0;  // 1/I, I = m d^2 / 10 (solid sphere)
+  double last_contact = -1e300;  // time of the sphere's latest contact (TC regularisation)
+  std::uint64_t contacts = 0;    // changes whenever the velocity changes: invalidates events
+  std::int32_t cell = -1;
+
+  [[nodiscard]] Vec3 position_at(double t) const { return flight_position(position, velocity, t - time); }
+  [[nodiscard]] Vec3 velocity_at(double t) const { return flight_velocity(velocity, t - time); }
+  void advance_to(double t) {
+    const double dt = t - time;
+    position = flight_position(position, velocity, dt);
+    velocity = flight_velocity(velocity, dt);
+    time = t;
+  }
+};
+
+using Particles = std::vector<Particle>;
+
+}  // namespace granular

@@ -1,0 +1,49 @@
+#pragma once
+// When does a free sphere first touch the vibrating plate?
+//
+// The gap h(tau) = z + vz tau - g tau^2/2 - R - A sin(omega (t0 + tau)) is
+// transcendental, and a missed first root lets a sphere fall through the plate.
+// Its curvature is bounded, |h''| <= M = g (1 + Gamma), so on a step s
+//   h(tau + s) >= h(tau) + h'(tau) s - M s^2 / 2,
+// and the positive root of that lower bound,
+//   s = (h' + sqrt(h'^2 + 2 M h)) / M,
+// is a step that cannot jump over a root (conservative advancement). Far from
+// the plate it is long; near a crossing with h' < 0 it is a Newton-like step from
+// the safe side and converges quadratically; near a grazing minimum it shrinks
+// but stays finite, so grazing contacts are found, never skipped. A contact is
+// accepted when the gap is within `contact_tolerance` and not opening.
+//
+// A sphere starting a hair inside the plate (round-off after a contact) and
+// moving away is searched relative to its present overlap, so it is neither
+// re-collided at once nor let deeper.
+//
+// Returns the time of contact, or, when no contact happens before `horizon`, a
+// time with contact = false: +infinity, or the point where the step budget ran
+// out (the caller re-predicts there, so a pathological trajectory costs events,
+// never a hang or a miss).
+#include <limits>
+
+#include "model/drive.hpp"
+
+namespace granular {
+
+struct PlatePrediction {
+  double time = std::numeric_limits<double>::infinity();  // tau after t0
+  bool contact = false;
+};
+
+inline constexpr double plate_contact_tolerance = 1e-12;  // D
+inline constexpr int plate_step_budget = 4096;
+
+[[nodiscard]] PlatePrediction predict_plate(double t0, double z, double vz, double radius,
+                                            const PlateDrive& drive, double horizon);
+
+// The gap h and its rate h' at t0 + tau (exposed for tests).
+struct PlateGap {
+  double gap;
+  double rate;
+};
+[[nodiscard]] PlateGap plate_gap(double t0, double z, double vz, double radius, const PlateDrive& drive,
+                                 double tau);
+
+}  // namespace granular

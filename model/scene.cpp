@@ -1,0 +1,52 @@
+#include "model/scene.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace granular {
+
+namespace {
+
+void require(bool ok, const char* key, const std::string& range, double value) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg.precision(17);
+  msg << "scene key '" << key << "' = " << value << " is out of range: allowed " << range;
+  throw SceneError(msg.str());
+}
+
+void require_in(double value, const char* key, double lo, double hi, bool lo_open = false) {
+  std::ostringstream range;
+  range << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+  require(std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi, key, range.str(), value);
+}
+
+}  // namespace
+
+std::int64_t Scene::particles_for_depth(double depth, double box) {
+  return std::llround(depth * box * box * packing_fraction / (pi / 6.0));
+}
+
+void Scene::validate() const {
+  require_in(static_cast<double>(particles), "layer.particles", 1, 1e7);
+  require_in(box, "layer.box", 2.0, 1e4);
+  require_in(diameter_spread, "layer.diameter_spread", 0.0, 0.2);
+  // The lattice must hold the spheres: a rough bound, refined by the initial condition.
+  require_in(gamma, "drive.gamma", 0.0, 50.0);
+  require_in(f_star, "drive.f_star", 0.0, 10.0, true);
+  require_in(contact.restitution.epsilon, "material.epsilon", 0.0, 1.0, true);
+  require_in(contact.restitution.alpha, "material.alpha", 0.0, 5.0, true);
+  require_in(contact.restitution.v0, "material.v0", 0.0, 100.0, true);
+  require_in(contact.mu, "material.mu", 0.0, 10.0);
+  require_in(contact.beta0, "material.beta0", -1.0, 1.0);
+  require_in(contact.min_rebound_speed, "regularisation.min_rebound_speed", 0.0, 0.1);
+  require_in(tc_duration, "regularisation.tc_duration", 0.0, 1.0);
+  if (lid_height) require_in(*lid_height, "container.lid_height", 2.0, 1e6);
+  require_in(initial_speed, "initial.speed", 0.0, 10.0);
+  require_in(initial_gap, "initial.gap", 0.0, 10.0);
+  require_in(cycles, "run.cycles", 0.0, 1e7, true);
+  require_in(samples_per_cycle, "run.samples_per_cycle", 1, 1024);
+  require_in(checkpoint_every, "run.checkpoint_every", 0, 1e7);
+}
+
+}  // namespace granular

@@ -1,0 +1,266 @@
+#include "model/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "model/contact.hpp"
+#include "model/pair_prediction.hpp"
+#include "model/plate_prediction.hpp"
+#include "model/wall_prediction.hpp"
+
+namespace granular {
+
+namespace {
+
+ContactBody body_of(const Particle& p) {
+  return {p.velocity, p.spin, p.radius, p.inv_mass, p.inv_inertia};
+}
+
+void store(Particle& p, const ContactBody& b) {
+  p.velocity = b.velocity;
+  p.spin = b.spin;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene, Particles particles, double start)
+    : scene_(scene), drive_(scene.drive()), particles_(std::move(particles)), now_(start) {
+  scene_.validate();
+  build_grid();
+  for (std::size_t i = 0; i < particles_.size(); ++i) particles_[i].cell = grid_.cell_of(particles_[i].position);
+  for (std::size_t i = 0; i < particles_.size(); ++i) grid_.insert(static_cast<std::int32_t>(i), particles_[i].cell);
+  events_.assign(particles_.size(), Event{});
+  tree_.resize(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) predict(i);
+}
+
+Simulation::Simulation(const Scene& scene, Particles particles, std::vector<Event> events, double now,
+                       EventCounts counts, Diagnostics diagnostics)
+    : scene_(scene),
+      drive_(scene.drive()),
+      particles_(std::move(particles)),
+      events_(std::move(events)),
+      now_(now),
+      counts_(counts),
+      diagnostics_(diagnostics) {
+  scene_.validate();
+  if (events_.size() != particles_.size()) throw std::runtime_error("restore: one pending event per sphere expected");
+  build_grid();
+  for (std::size_t i = 0; i < particles_.size(); ++i) grid_.insert(static_cast<std::int32_t>(i), particles_[i].cell);
+  tree_.resize(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) tree_.set(i, events_[i].time);
+}
+
+void Simulation::build_grid() {
+  largest_radius_ = 0.0;
+  double highest = 0.0;
+  for (const Particle& p : particles_) {
+    largest_radius_ = std::max(largest_radius_, p.radius);
+    highest = std::max(highest, p.position.z());
+  }
+  const double depth = scene_.depth();
+  // Layers cover from below the plate's lowest point to well above a layer thrown
+  // by the plate; anything higher lives in the open top layer.
+  const double floor = -drive_.amplitude - 2.0 * largest_radius_;
+  const double ceiling = std::max(highest + 2.0, drive_.amplitude + 3.0 * depth + 10.0);
+  grid_ = CellGrid(scene_.box, 2.0 * largest_radius_, floor, ceiling, particles_.size());
+}
+
+void Simulation::predict(std::size_t i) {
+  Particle& p = particles_[i];
+  p.advance_to(now_);
+  const double r = p.radius;
+  const Vec3& x = p.position;
+  const Vec3& v = p.velocity;
+
+  const CellGrid::Crossing crossing = grid_.next_crossing(p.cell, x, v);
+  Event best{now_ + crossing.time, EventKind::cell_cross, crossing.direction, 0};
+  const auto consider = [&](double tau, EventKind kind, std::int32_t partner) {
+    if (now_ + tau < best.time) best = {now_ + tau, kind, partner, 0};
+  };
+
+  if (grid_.on_wall_x(p.cell)) {
+    consider(predict_side_wall(x.x() - r, -v.x()), EventKind::side_wall, wall_x_low);
+    consider(predict_side_wall(scene_.box - x.x() - r, v.x()), EventKind::side_wall, wall_x_high);
+  }
+  if (grid_.on_wall_y(p.cell)) {
+    consider(predict_side_wall(x.y() - r, -v.y()), EventKind::side_wall, wall_y_low);
+    consider(predict_side_wall(scene_.box - x.y() - r, v.y()), EventKind::side_wall, wall_y_high);
+  }
+  const std::int32_t layer = grid_.coords(p.cell)[2];
+  if (scene_.lid_height && grid_.layer_top(layer) + largest_radius_ >= *scene_.lid_height)
+    consider(predict_lid(*scene_.lid_height, x.z(), v.z(), r), EventKind::lid, 0);
+
+  grid_.for_each_neighbour(p.cell, [&](std::int32_t j) {
+    if (static_cast<std::size_t>(j) == i) return;
+    const Particle& q = particles_[j];
+    const double dt = now_ - q.time;
+    const double tau = predict_pair(x - flight_position(q.position, q.velocity, dt),
+                                    v - flight_velocity(q.velocity, dt), r + q.radius);
+    const double t = now_ + tau;
+    if (t < best.time || (t == best.time && best.kind == EventKind::pair && j < best.partner))
+      best = {t, EventKind::pair, j, q.contacts};
+  });
+
+  // The plate last: its search stops at the best event found so far.
+  if (grid_.layer_bottom(layer) - r <= drive_.amplitude + plate_contact_tolerance) {
+    const PlatePrediction plate = predict_plate(now_, x.z(), v.z(), r, drive_, best.time - now_);
+    if (plate.contact) consider(plate.time, EventKind::plate, 0);
+    else if (std::isfinite(plate.time)) consider(plate.time, EventKind::recheck, 0);
+  }
+
+  events_[i] = best;
+  tree_.set(i, best.time);
+}
+
+void Simulation::record(const ContactOutcome& outcome, bool elastic, double overlap) {
+  if (outcome.floored) ++diagnostics_.floor_kicks;
+  if (elastic) ++diagnostics_.tc_elastic;
+  diagnostics_.deepest_overlap = std::max(diagnostics_.deepest_overlap, overlap);
+}
+
+void Simulation::apply_pair(std::size_t i, std::size_t j) {
+  Particle& a = particles_[i];
+  Particle& b = particles_[j];
+  a.advance_to(now_);
+  b.advance_to(now_);
+  const Vec3 dr = a.position - b.position;
+  const double distance = dr.norm();
+  const Vec3 n = dr / distance;
+  ContactBody ba = body_of(a), bb = body_of(b);
+  const bool elastic = elastic_by_tc(a) || elastic_by_tc(b);
+  const ContactOutcome out = resolve_contact(ba, bb, n, scene_.contact, elastic);
+  store(a, ba);
+  store(b, bb);
+  record(out, elastic, a.radius + b.radius - distance);
+  ++a.contacts;
+  ++b.contacts;
+  a.last_contact = b.last_contact = now_;
+  ++counts_.pair;
+  predict(i);
+  predict(j);
+}
+
+void Simulation::apply_boundary(std::size_t i, const Vec3& normal, const Vec3& boundary_velocity,
+                                double overlap) {
+  Particle& a = particles_[i];
+  ContactBody ba = body_of(a);
+  ContactBody wall;
+  wall.velocity = boundary_velocity;
+  const bool elastic = elastic_by_tc(a);
+  const ContactOutcome out = resolve_contact(ba, wall, normal, scene_.contact, elastic);
+  store(a, ba);
+  record(out, elastic, overlap);
+  ++a.contacts;
+  a.last_contact = now_;
+  predict(i);
+}
+
+void Simulation::apply_cell_cross(std::size_t i, CellGrid::Direction direction) {
+  Particle& p = particles_[i];
+  grid_.remove(static_cast<std::int32_t>(i), p.cell);
+  p.cell = grid_.neighbour(p.cell, direction);
+  grid_.insert(static_cast<std::int32_t>(i), p.cell);
+  ++counts_.cell_cross;
+  predict(i);
+}
+
+void Simulation::step() {
+  const std::size_t i = tree_.earliest();
+  const Event event = events_[i];
+  if (!(event.time >= now_)) {
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "event loop: sphere " << i << " has a " << to_string(event.kind) << " event at t = " << event.time
+        << " before the clock t = " << now_;
+    throw std::logic_error(msg.str());
+  }
+  now_ = event.time;
+  Particle& p = particles_[i];
+  switch (event.kind) {
+    case EventKind::pair: {
+      const auto j = static_cast<std::size_t>(event.partner);
+      if (particles_[j].contacts != event.partner_contacts) {
+        ++counts_.stale;
+        predict(i);
+      } else {
+        apply_pair(i, j);
+      }
+      break;
+    }
+    case EventKind::side_wall: {
+      p.advance_to(now_);
+      const int axis = event.partner / 2;
+      const bool low = event.partner % 2 == 0;
+      Vec3 n = Vec3::Zero();
+      n[axis] = low ? 1.0 : -1.0;
+      const double gap = low ? p.position[axis] - p.radius : scene_.box - p.position[axis] - p.radius;
+      ++counts_.side_wall;
+      apply_boundary(i, n, Vec3::Zero(), -gap);
+      break;
+    }
+    case EventKind::lid: {
+      p.advance_to(now_);
+      ++counts_.lid;
+      apply_boundary(i, Vec3(0, 0, -1), Vec3::Zero(), p.position.z() + p.radius - *scene_.lid_height);
+      break;
+    }
+    case EventKind::plate: {
+      p.advance_to(now_);
+      ++counts_.plate;
+      const double gap = p.position.z() - p.radius - drive_.height(now_);
+      apply_boundary(i, Vec3(0, 0, 1), Vec3(0, 0, drive_.velocity(now_)), -gap);
+      break;
+    }
+    case EventKind::cell_cross:
+      apply_cell_cross(i, static_cast<CellGrid::Direction>(event.partner));
+      break;
+    case EventKind::recheck:
+      ++counts_.recheck;
+      predict(i);
+      break;
+    case EventKind::none:
+      throw std::logic_error("event loop: no sphere has a pending event");
+  }
+}
+
+void Simulation::run_until(double t) {
+  while (tree_.earliest_time() <= t) step();
+  now_ = std::max(now_, t);
+}
+
+std::vector<Vec3> Simulation::positions_at(double t) const {
+  std::vector<Vec3> out;
+  out.reserve(particles_.size());
+  for (const Particle& p : particles_) out.push_back(p.position_at(t));
+  return out;
+}
+
+std::vector<Vec3> Simulation::velocities_at(double t) const {
+  std::vector<Vec3> out;
+  out.reserve(particles_.size());
+  for (const Particle& p : particles_) out.push_back(p.velocity_at(t));
+  return out;
+}
+
+double Simulation::deepest_overlap_now() const {
+  const std::vector<Vec3> r = positions_at(now_);
+  const double plate = drive_.height(now_);
+  double deepest = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const Particle& p = particles_[i];
+    const double R = p.radius;
+    deepest = std::max({deepest, R - r[i].x(), r[i].x() + R - scene_.box, R - r[i].y(),
+                        r[i].y() + R - scene_.box, plate + R - r[i].z()});
+    if (scene_.lid_height) deepest = std::max(deepest, r[i].z() + R - *scene_.lid_height);
+    grid_.for_each_neighbour(p.cell, [&](std::int32_t j) {
+      if (static_cast<std::size_t>(j) <= i) return;
+      deepest = std::max(deepest, R + particles_[j].radius - (r[i] - r[j]).norm());
+    });
+  }
+  return deepest;
+}
+
+}  // namespace granular

@@ -1,0 +1,91 @@
+#pragma once
+// The event loop: spheres in free flight, one pending event each, taken in time
+// order from the tournament tree. Each event kind has a prediction (its own
+// header) and an application (here). A pair event is stale when its partner has
+// had a contact since the prediction (the counters differ); it is then simply
+// predicted again. Determinism: the next event is a function of the stored
+// states alone (ties go to the lower index), so the same scene and seed give
+// the same bits, and a run restored from a checkpoint (states + pending events)
+// continues exactly as the uninterrupted one.
+#include <cstdint>
+#include <vector>
+
+#include "model/cell_grid.hpp"
+#include "model/event.hpp"
+#include "model/particles.hpp"
+#include "model/scene.hpp"
+#include "model/scheduler.hpp"
+
+namespace granular {
+
+// Counts of processed events by kind. Physical contacts: pair, side_wall, lid,
+// plate. Bookkeeping: cell_cross, recheck, stale (a pair event found out of date).
+struct EventCounts {
+  std::uint64_t pair = 0, side_wall = 0, lid = 0, plate = 0;
+  std::uint64_t cell_cross = 0, recheck = 0, stale = 0;
+  [[nodiscard]] std::uint64_t physical() const { return pair + side_wall + lid + plate; }
+  [[nodiscard]] std::uint64_t bookkeeping() const { return cell_cross + recheck + stale; }
+  [[nodiscard]] std::uint64_t all() const { return physical() + bookkeeping(); }
+};
+
+// What the regularisations did, and how deep any overlap was found at a contact.
+struct Diagnostics {
+  double deepest_overlap = 0.0;   // D, the largest overlap seen at any contact
+  std::uint64_t floor_kicks = 0;  // contacts whose rebound the floor lifted
+  std::uint64_t tc_elastic = 0;   // contacts made elastic by the TC rule
+};
+
+class Simulation {
+ public:
+  // Starts from spheres at time `start` (their stamps), predicting every event.
+  Simulation(const Scene& scene, Particles particles, double start = 0.0);
+  // Restores a run exactly: states, pending events, counters (checkpoint.hpp).
+  Simulation(const Scene& scene, Particles particles, std::vector<Event> events, double now,
+             EventCounts counts, Diagnostics diagnostics);
+
+  // Processes every event with time <= t, then sets the clock to t.
+  void run_until(double t);
+  // Processes the single next event (tests step through the loop with it).
+  void step();
+
+  [[nodiscard]] double time() const { return now_; }
+  [[nodiscard]] const Event& next_event() const { return events_[tree_.earliest()]; }
+  [[nodiscard]] std::size_t next_particle() const { return tree_.earliest(); }
+  [[nodiscard]] const Particles& particles() const { return particles_; }
+  [[nodiscard]] const std::vector<Event>& events() const { return events_; }
+  [[nodiscard]] const EventCounts& counts() const { return counts_; }
+  [[nodiscard]] const Diagnostics& diagnostics() const { return diagnostics_; }
+  [[nodiscard]] const Scene& scene() const { return scene_; }
+  [[nodiscard]] const PlateDrive& drive() const { return drive_; }
+  [[nodiscard]] const CellGrid& grid() const { return grid_; }
+
+  // Every sphere brought to time t (t >= the latest stamp) without changing the stored states.
+  [[nodiscard]] std::vector<Vec3> positions_at(double t) const;
+  [[nodiscard]] std::vector<Vec3> velocities_at(double t) const;
+  // The deepest overlap now, sphere-sphere or sphere-boundary, by a scan of neighbour cells.
+  [[nodiscard]] double deepest_overlap_now() const;
+
+ private:
+  void build_grid();
+  void predict(std::size_t i);
+  void apply_pair(std::size_t i, std::size_t j);
+  void apply_boundary(std::size_t i, const Vec3& normal, const Vec3& boundary_velocity, double overlap);
+  void apply_cell_cross(std::size_t i, CellGrid::Direction direction);
+  [[nodiscard]] bool elastic_by_tc(const Particle& p) const {
+    return scene_.tc_duration > 0.0 && now_ - p.last_contact < scene_.tc_duration;
+  }
+  void record(const ContactOutcome& outcome, bool elastic, double overlap);
+
+  Scene scene_;
+  PlateDrive drive_;
+  Particles particles_;
+  std::vector<Event> events_;
+  EventTree tree_;
+  CellGrid grid_;
+  double now_ = 0.0;
+  double largest_radius_ = 0.5;
+  EventCounts counts_;
+  Diagnostics diagnostics_;
+};
+
+}  // namespace granular

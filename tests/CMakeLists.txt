@@ -1,0 +1,22 @@
+# Every tests/test_*.cpp is one GoogleTest executable run by CTest.
+# Files named tests/slow_*.cpp hold the long validations: label "slow", opt-in
+# (make test-slow), left out of the default make test.
+include(GoogleTest)
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB slow_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slow_*.cpp)
+file(GLOB reference_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
+
+add_library(test_support STATIC ${reference_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support.cpp)
+target_link_libraries(test_support PUBLIC granular_model GTest::gtest)
+target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+foreach(src IN LISTS test_sources slow_sources)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE test_support GTest::gtest_main)
+  if(src IN_LIST slow_sources)
+    gtest_discover_tests(${name} PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
