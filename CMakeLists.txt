@@ -10,6 +10,10 @@ endif()
 # Pinned numbers must not depend on value-changing optimisations: no -ffast-math,
 # and no fused multiply-add contraction, so the bits are the same on every x86-64.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

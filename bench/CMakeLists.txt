@@ -1,1 +1,2 @@
-# benchmark: added below
+add_executable(engine_bench engine_bench.cpp)
+target_link_libraries(engine_bench PRIVATE granular_model)

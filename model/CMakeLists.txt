@@ -6,3 +6,13 @@ target_link_libraries(granular_model PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus:
                       ${HDF5_C_LIBRARIES})
 target_include_directories(granular_model PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(granular_model PUBLIC EIGEN_DONT_PARALLELIZE)
+
+# The commit a binary was built from, for the provenance of every summary.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE granular_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT granular_commit)
+  set(granular_commit "unknown")
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/provenance.cpp PROPERTIES
+                            COMPILE_DEFINITIONS GRANULAR_COMMIT="${granular_commit}")

@@ -25,11 +25,14 @@ ContactOutcome resolve_contact(ContactBody& one, ContactBody& two, const Vec3& n
   out.floored = rebound > natural;
   const double jn = (rebound - un) / inv_m12;  // >= 0
 
+  // 1 + beta = min(1 + beta0, mu |J_n| / (m_t |u_t|)), formed directly: going
+  // through beta = -1 + ... would lose the sliding impulse to cancellation.
   const double ut_norm = ut.norm();
-  double beta = law.beta0;
-  if (ut_norm > 0.0) beta = std::min(law.beta0, -1.0 + law.mu * jn * inv_mt / ut_norm);
-  out.sticking = beta == law.beta0;
-  const Vec3 jt = ut_norm > 0.0 ? Vec3(-(1.0 + beta) / inv_mt * ut) : Vec3::Zero();
+  const double sticking_factor = 1.0 + law.beta0;
+  const double sliding_factor = ut_norm > 0.0 ? law.mu * jn * inv_mt / ut_norm : sticking_factor;
+  out.sticking = sticking_factor <= sliding_factor;
+  const double one_plus_beta = out.sticking ? sticking_factor : sliding_factor;
+  const Vec3 jt = ut_norm > 0.0 ? Vec3(-one_plus_beta / inv_mt * ut) : Vec3::Zero();
 
   out.impulse = jn * n + jt;
   const Vec3 n_cross_j = n.cross(out.impulse);

@@ -14,8 +14,9 @@
 //
 // Thresholds (in Q, dimensionless), from the synthetic fields of
 // tests/test_observables.cpp at L = 100, 20 % noise, lambda in [4.1, 33]:
-//   ideal patterns: stripes Q2 >= 0.93, squares Q4 >= 0.89, hexagons Q6 >= 0.76
-//   for lambda <= L/4.7 (Q_m falls with the angular width of a peak, ~0.6 / |m| rad);
+//   ideal patterns with lambda <= L/4.7: stripes Q2 >= 0.97 (0.93 at L/3),
+//   squares Q4 >= 0.89, hexagons Q6 >= 0.76, the other moments <= 0.01
+//   (Q_m falls with the angular width of a peak, ~0.6 / |m| rad);
 //   disordered rings (12 to 48 plane waves of random direction and phase, 600
 //   fields): each Q_m has median 0.2 - 0.3, 95th percentile <= 0.60, maximum 0.66
 //   (Q2), 0.79 (Q4), 0.78 (Q6). Each threshold sits between the two populations:

@@ -44,7 +44,7 @@ void Scene::validate() const {
   if (lid_height) require_in(*lid_height, "container.lid_height", 2.0, 1e6);
   require_in(initial_speed, "initial.speed", 0.0, 10.0);
   require_in(initial_gap, "initial.gap", 0.0, 10.0);
-  require_in(cycles, "run.cycles", 0.0, 1e7, true);
+  require_in(static_cast<double>(cycles), "run.cycles", 1, 1e7);
   require_in(samples_per_cycle, "run.samples_per_cycle", 1, 1024);
   require_in(checkpoint_every, "run.checkpoint_every", 0, 1e7);
 }

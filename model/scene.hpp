@@ -50,7 +50,7 @@ struct Scene {
   double initial_gap = 0.1;    // lattice spacing is (1 + spread) * (1 + gap)
 
   // [run]
-  double cycles = 10.0;
+  std::int64_t cycles = 10;
   int samples_per_cycle = 32;
   int checkpoint_every = 50;  // cycles; 0 = only at the end
 

@@ -106,6 +106,12 @@ DominantWavelength dominant_wavelength(const PowerSpectrum& spectrum) {
       peak = s;
     }
   if (peak < 0) return result;
+  // Power that is only the rounding left by the mean removal (a constant field)
+  // is no pattern: require the peak shell to hold a non-negligible share.
+  double total_power = 0.0;
+  for (double p : spectrum.power) total_power += p;
+  const double peak_shell_mean_fraction = peak_power / total_power;
+  if (!(peak_shell_mean_fraction > kNegligiblePowerFraction)) return result;
 
   // Power-weighted centroid of |m| over an annulus re-centred on the estimate:
   // a compact Hann peak is nearly symmetric about its true |m|, so the centroid

@@ -25,11 +25,16 @@
 //   2. refinement below the bin spacing: c = sum P |m| / sum P over the annulus
 //      | |m| - c | <= kPeakRegionHalfWidthBins (= 2.5, the Hann main lobe plus half
 //      a bin), starting from c = s* and re-centred kPeakRefinementIterations times.
-//      Chosen over a parabolic fit to the log shell mean: the power-weighted
-//      centroid is within 0.5 % on the incommensurate test cases, see
-//      tests/test_observables.cpp.
+//      Chosen over a parabolic fit to the log of the shell mean, which was
+//      tried on the same synthetic stripes (L = 100, lambda 5.3 - 21.1, 0/17/45 deg,
+//      20 % noise): centroid error <= 0.9 %, parabola up to 5 % (an oblique peak
+//      falls on few modes, so the shell mean is lumpy). The centroid is biased
+//      LOW in lambda (the annulus holds more modes on its outer side): about
+//      -0.1 % at L/10, -0.3 % at L/7, -0.8 % at L/4.7, -2.5 % at L/3.
 //   k = 2 pi c / L, lambda = 2 pi / k. found = false (k = 0, lambda = inf) if
-//   the field carries no power in the resolved shells (e.g. exactly flat).
+//   the peak shell's mean power is below kNegligiblePowerFraction (1e-12, an
+//   amplitude ratio of 1e-6) of the total power: e.g. a constant field, whose
+//   only power is the rounding left by the mean removal.
 //
 // symmetry_measures: over the dominant annulus | |k| - k* | <= kSymmetryBandHalfWidthBins dk
 //   (= 2 bins, the Hann main lobe; modes with |m| < 1.5 excluded)
@@ -46,8 +51,10 @@
 //   squares, Q6 needs Q2 and Q4 small to mean hexagons. Rectangles with
 //   power ratio r between the two directions give Q2 = |1 - r| / (1 + r).
 //   The finite width of a peak (about +-0.6 bin across) spreads its angle by
-//   ~0.6 / |m| rad, lowering Q_m by ~exp(-m^2 (0.6/|m|)^2 / 2): Q6 of hexagons is
-//   about 0.8 at lambda = L/5 and falls quickly for longer waves.
+//   ~0.6 / |m| rad, lowering Q_j by ~exp(-j^2 (0.6 / |m|)^2 / 2): measured Q6 of
+//   hexagons (and stripes) 0.95 at lambda = L/10.8, 0.89 at L/7.3, 0.77 at L/4.7,
+//   and of stripes 0.5 at L/3;
+//   so symmetry is reliable for lambda <= L/4.
 //
 // contrast: standard deviation of HeightField::heights (smoothed, mean removed), in D.
 #include <vector>
@@ -60,6 +67,7 @@ inline constexpr int kFirstResolvedShell = 2;
 inline constexpr double kPeakRegionHalfWidthBins = 2.5;
 inline constexpr int kPeakRefinementIterations = 4;
 inline constexpr double kSymmetryBandHalfWidthBins = 2.0;
+inline constexpr double kNegligiblePowerFraction = 1e-12;
 
 struct PowerSpectrum {
   int cells_per_side = 0;     // n

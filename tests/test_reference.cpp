@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -143,6 +144,77 @@ TEST(BouncingBallReference, ImpactTimesAgreeWithIndependentScanAndBisection) {
             (independent_gap(c.parameters, start, mid) > 0.0 ? lo : hi) = mid;
         }
         EXPECT_NEAR(result.impacts[i].time, 0.5 * (lo + hi), 1e-11) << "impact " << i;
+    }
+}
+
+namespace {
+// Fixed-step scan (step 1e-5) for the first sign change of the independent gap, then bisection.
+double first_crossing_by_scan_and_bisection(const ref::BouncingBallParameters& p, const ref::BallState& start) {
+    const double step = 1e-5;
+    double lo = start.time + 1e-9;
+    while (independent_gap(p, start, lo + step) > 0.0) lo += step;
+    double hi = lo + step;
+    for (int k = 0; k < 200 && hi - lo > 1e-15; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (independent_gap(p, start, mid) > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+}  // namespace
+
+TEST(BouncingBallReference, ShallowEarlierDipInsideWideBracketIsNotSkipped) {
+    // Regression: a probe far ahead can straddle three roots (a shallow dip below the
+    // plate followed by the main crossing); Brent would then return the last one.
+    // Found by a randomized sweep, time-shifted by whole plate periods.
+    struct Case {
+        ref::BouncingBallParameters parameters;
+        double start_time, start_velocity, expected_flight_time;
+    };
+    const Case cases[] = {
+        {{0.10214475928237815, 7.9516839473640122, 1.0, 0.8366377086908201, 1e-10}, 0.41564209939300412,
+         0.79144779021780276, 1.463048},
+        {{0.22782922560428498, 6.5070423621101883, 1.0, 0.87823262954017767, 1e-10}, 0.5400293389092683,
+         1.4493831024131008, 2.721534},
+    };
+    for (const auto& c : cases) {
+        const ref::BallState start{c.start_time, ref::plate_height(c.parameters, c.start_time), c.start_velocity};
+        const auto result = ref::compute_bouncing_ball_impacts(c.parameters, start, 1);
+        ASSERT_EQ(result.impacts.size(), 1u);
+        const double impact_time = result.impacts[0].time;
+        EXPECT_NEAR(impact_time - c.start_time, c.expected_flight_time, 1e-6);
+        EXPECT_NEAR(impact_time, first_crossing_by_scan_and_bisection(c.parameters, start), 1e-11);
+        for (int k = 1; k < 20000; ++k)
+            ASSERT_GE(independent_gap(c.parameters, start, c.start_time + (impact_time - c.start_time) * k / 20000),
+                      -1e-12);
+    }
+}
+
+TEST(BouncingBallReference, RandomizedVibratedPlatesNeverSkipAnEarlierContact) {
+    std::mt19937_64 rng(12345);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    for (int trial = 0; trial < 100; ++trial) {
+        const ref::BouncingBallParameters p{0.01 + 0.3 * uniform(rng), 1.0 + 15.0 * uniform(rng), 1.0,
+                                            0.2 + 0.8 * uniform(rng), 1e-10};
+        const ref::BallState initial{uniform(rng), p.plate_amplitude + 2.0 * uniform(rng), 2.0 * uniform(rng) - 1.0};
+        const auto result = ref::compute_bouncing_ball_impacts(p, initial, 300);
+        for (std::size_t i = 0; i < result.impacts.size(); ++i) {
+            const auto start = flight_start(initial, result, i);
+            const double impact_time = result.impacts[i].time;
+            double most_negative_gap = 0.0;
+            for (int k = 1; k < 100; ++k)
+                most_negative_gap =
+                    std::min(most_negative_gap, independent_gap(p, start, start.time + (impact_time - start.time) * k / 100));
+            // Rounding scale of the gap at these magnitudes of time, phase and height.
+            const double dt = impact_time - start.time;
+            const double relative_speed = std::abs(result.impacts[i].ball_velocity_before - result.impacts[i].plate_velocity);
+            const double tolerance =
+                1e-13 + 8 * std::numeric_limits<double>::epsilon() *
+                            (impact_time * relative_speed + p.plate_amplitude * p.plate_angular_frequency * impact_time +
+                             std::abs(start.height) + std::abs(start.velocity) * dt + 0.5 * p.gravity * dt * dt);
+            ASSERT_GE(most_negative_gap, -tolerance) << "trial " << trial << " impact " << i;
+            ASSERT_NEAR(independent_gap(p, start, impact_time), 0.0, tolerance) << "trial " << trial << " impact " << i;
+            ASSERT_LT(result.impacts[i].ball_velocity_before - result.impacts[i].plate_velocity, 0.0);
+        }
     }
 }
 

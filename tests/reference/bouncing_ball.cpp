@@ -113,7 +113,8 @@ double refine_root(const Flight& flight, double lo, double hi) {
 }
 
 // First tau > 0 (or tau = 0 if the flight starts in contact and approaching) with gap 0.
-double first_contact_time(const Flight& flight, double curvature_bound) {
+// curvature_bound M: h'' >= -M; curvature_upper_bound: h'' <= curvature_upper_bound.
+double first_contact_time(const Flight& flight, double curvature_bound, double curvature_upper_bound) {
     if (flight.start_gap == 0.0 && flight.relative_velocity < 0.0) return 0.0;
 
     double tau = 0.0;
@@ -130,7 +131,13 @@ double first_contact_time(const Flight& flight, double curvature_bound) {
         if (flight.gap(probe) < 0.0) {
             const double next_gap = flight.gap(next_tau);
             if (next_gap <= 0.0) return next_tau;  // at the root to rounding
-            return refine_root(flight, next_tau, probe);
+            // The bracket holds an odd number of roots. Hand it to Brent only when it
+            // provably holds one: h concave everywhere, or h' < 0 throughout the bracket.
+            const bool single_root =
+                curvature_upper_bound <= 0.0 ||
+                flight.gap_rate(next_tau) + curvature_upper_bound * (probe - next_tau) < 0.0;
+            if (single_root) return refine_root(flight, next_tau, probe);
+            // Otherwise keep marching: the steps shrink towards the first root.
         }
         tau = next_tau;
         gap = flight.gap(tau);
@@ -178,6 +185,11 @@ BouncingBallResult compute_bouncing_ball_impacts(const BouncingBallParameters& p
         parameters.gravity + std::abs(parameters.plate_amplitude) * parameters.plate_angular_frequency *
                                  parameters.plate_angular_frequency;
 
+    // h'' = -g + A omega^2 sin(omega t) lies in [-curvature_bound, curvature_upper_bound].
+    const double curvature_upper_bound =
+        -parameters.gravity + std::abs(parameters.plate_amplitude) * parameters.plate_angular_frequency *
+                                  parameters.plate_angular_frequency;
+
     BouncingBallResult result;
     result.impacts.reserve(impact_count);
     double start_time = initial.time;
@@ -193,7 +205,7 @@ BouncingBallResult compute_bouncing_ball_impacts(const BouncingBallParameters& p
                             parameters.plate_angular_frequency,
                             std::sin(start_phase),
                             std::cos(start_phase)};
-        const double tau = first_contact_time(flight, curvature_bound);
+        const double tau = first_contact_time(flight, curvature_bound, curvature_upper_bound);
         const double impact_time = start_time + tau;
         const double flight_duration = impact_time - start_time;  // the representable duration
 

@@ -24,11 +24,14 @@
 //      march tau <- tau + s* can never step over a root; it converges to the first
 //      one (quadratically at a crossing, geometrically at a tangency).
 //   2. Bracketing. At each march point the probe tau + 2 s* is tested; h < 0 there
-//      brackets the first root in (tau + s*, tau + 2 s*], because [tau, tau + s*)
-//      is root-free. A flight that only grazes (local minimum of h slightly above 0)
-//      never produces a negative probe and is therefore never reported as an impact.
+//      brackets an odd number of roots in (tau + s*, tau + 2 s*], and [tau, tau + s*)
+//      is root-free. The bracket is used only if it provably holds exactly one root:
+//      h concave everywhere (g >= |A| omega^2), or h'(lo) + (|A| omega^2 - g)(hi - lo) < 0
+//      (h decreasing throughout). Otherwise the march continues; its steps shrink
+//      towards the first root until that test passes. A flight that only grazes (local
+//      minimum of h above 0) never produces a negative probe, so it is never reported.
 //   3. Refinement: gsl_root_fsolver_brent on the bracket until
-//      |hi - lo| <= 1e-16 + 1e-14 min(|lo|, |hi|) (tau measured from the flight start),
+//      |hi - lo| <= 1e-14 min(|lo|, |hi|) (tau measured from the flight start),
 //      then up to two Newton steps with the analytic h', each accepted only if it
 //      stays inside the bracket and lowers |h|.
 //   Flight duration is bounded: h(tau) <= h_s + u tau - g tau^2/2 + 2|A|, so the march
@@ -89,9 +92,12 @@ double plate_velocity(const BouncingBallParameters& parameters, double time);
 // The first `impact_count` impacts after `initial.time`, in time order, computed with the
 // method described above. If the initial state is in contact (gap 0 within 1e-15) and
 // approaching the plate, the first impact is at initial.time itself.
-// Contract: every impact has gap 0 to rounding, the gap is >= 0 throughout every
-// flight, and the relative velocity before each impact is < 0 (approaching) or
-// zero for a tangential touch.
+// Contract: every impact has gap 0 to rounding of the time variable, i.e.
+// |h(t_i)| <~ |v - v_p| ulp(t_i) + |A| ulp(omega t_i) + ulp(z) (1e-12 for t, z = O(100));
+// the gap is >= 0 (to the same rounding) throughout every flight, so no earlier contact
+// is ever skipped; the relative velocity before each impact is < 0 (approaching). A
+// tangential touch (relative velocity >= 0 to rounding) is recorded with v' = v_p and
+// ends the run with came_to_rest.
 // Throws std::invalid_argument for g <= 0, e outside [0, 1], a negative threshold,
 // non-finite input or a ball starting below the plate; std::runtime_error if a march
 // fails to terminate (not expected).

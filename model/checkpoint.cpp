@@ -1,0 +1,174 @@
+#include "model/checkpoint.hpp"
+
+#include <stdexcept>
+
+#include "model/atomic_file.hpp"
+#include "model/hdf5_file.hpp"
+#include "model/scene_file.hpp"
+
+namespace granular {
+
+namespace {
+
+constexpr std::int64_t format_version = 1;
+
+std::vector<double> flatten(const Particles& ps, Vec3 Particle::*field) {
+  std::vector<double> out;
+  out.reserve(3 * ps.size());
+  for (const Particle& p : ps)
+    for (int k = 0; k < 3; ++k) out.push_back((p.*field)[k]);
+  return out;
+}
+
+template <class T, class F>
+std::vector<T> column(const std::vector<CycleRecord>& rows, F f) {
+  std::vector<T> out;
+  out.reserve(rows.size());
+  for (const CycleRecord& r : rows) out.push_back(f(r));
+  return out;
+}
+
+// The event counters in a fixed order, for both directions.
+constexpr const char* count_names[] = {"pair", "side_wall", "lid", "plate", "cell_cross", "recheck", "stale"};
+std::uint64_t* count_fields(EventCounts& c, int k) {
+  std::uint64_t* fields[] = {&c.pair, &c.side_wall, &c.lid, &c.plate, &c.cell_cross, &c.recheck, &c.stale};
+  return fields[k];
+}
+
+}  // namespace
+
+void save_checkpoint(const std::string& path, const Simulation& sim, const RunRecord& record) {
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    H5File f = H5File::create(tmp.string());
+    const Particles& ps = sim.particles();
+    const std::size_t n = ps.size();
+    f.set_attribute("/", "format_version", format_version);
+    f.set_attribute("/", "scene", to_toml(sim.scene()));
+    f.set_attribute("/", "time", sim.time());
+    f.set_attribute("/", "wall_seconds", record.wall_seconds);
+    f.set_attribute("/", "next_sample", record.next_sample);
+
+    f.write_dataset<double>("/particles/position", flatten(ps, &Particle::position), {n, 3});
+    f.write_dataset<double>("/particles/velocity", flatten(ps, &Particle::velocity), {n, 3});
+    f.write_dataset<double>("/particles/spin", flatten(ps, &Particle::spin), {n, 3});
+    const auto scalar = [&](const char* name, auto get) {
+      using T = decltype(get(ps[0]));
+      std::vector<T> v;
+      v.reserve(n);
+      for (const Particle& p : ps) v.push_back(get(p));
+      f.write_dataset<T>(std::string("/particles/") + name, v, {n});
+    };
+    scalar("time", [](const Particle& p) { return p.time; });
+    scalar("radius", [](const Particle& p) { return p.radius; });
+    scalar("inv_mass", [](const Particle& p) { return p.inv_mass; });
+    scalar("inv_inertia", [](const Particle& p) { return p.inv_inertia; });
+    scalar("last_contact", [](const Particle& p) { return p.last_contact; });
+    scalar("contacts", [](const Particle& p) { return p.contacts; });
+    scalar("cell", [](const Particle& p) { return p.cell; });
+
+    const auto& evs = sim.events();
+    std::vector<double> et;
+    std::vector<std::uint8_t> ek;
+    std::vector<std::int32_t> ep;
+    std::vector<std::uint64_t> ec;
+    for (const Event& e : evs) {
+      et.push_back(e.time);
+      ek.push_back(static_cast<std::uint8_t>(e.kind));
+      ep.push_back(e.partner);
+      ec.push_back(e.partner_contacts);
+    }
+    f.write_dataset<double>("/events/time", et, {n});
+    f.write_dataset<std::uint8_t>("/events/kind", ek, {n});
+    f.write_dataset<std::int32_t>("/events/partner", ep, {n});
+    f.write_dataset<std::uint64_t>("/events/partner_contacts", ec, {n});
+
+    EventCounts counts = sim.counts();
+    for (int k = 0; k < 7; ++k) f.set_attribute("/", std::string("count_") + count_names[k], *count_fields(counts, k));
+    f.set_attribute("/", "deepest_overlap", sim.diagnostics().deepest_overlap);
+    f.set_attribute("/", "floor_kicks", sim.diagnostics().floor_kicks);
+    f.set_attribute("/", "tc_elastic", sim.diagnostics().tc_elastic);
+
+    const auto& rows = record.cycles;
+    const std::size_t m = rows.size();
+    f.write_dataset<std::int64_t>("/cycles/cycle", column<std::int64_t>(rows, [](auto& r) { return r.cycle; }), {m});
+    f.write_dataset<double>("/cycles/time", column<double>(rows, [](auto& r) { return r.time; }), {m});
+    f.write_dataset<double>("/cycles/wall_seconds", column<double>(rows, [](auto& r) { return r.wall_seconds; }), {m});
+    for (int k = 0; k < 7; ++k)
+      f.write_dataset<std::uint64_t>(std::string("/cycles/") + count_names[k], column<std::uint64_t>(rows, [k](auto& r) {
+                                       EventCounts c = r.counts;
+                                       return *count_fields(c, k);
+                                     }),
+                                     {m});
+    f.close();
+  });
+}
+
+Restored load_checkpoint(const std::string& path, const Scene& scene) {
+  const H5File f = H5File::open_read(path);
+  if (f.read_attribute<std::int64_t>("/", "format_version") != format_version)
+    throw std::runtime_error("checkpoint '" + path + "' has an unknown format version");
+  if (f.read_attribute<std::string>("/", "scene") != to_toml(scene))
+    throw std::runtime_error("checkpoint '" + path + "' was written for another scene; refusing to resume");
+
+  const auto pos = f.read_dataset<double>("/particles/position").values;
+  const auto vel = f.read_dataset<double>("/particles/velocity").values;
+  const auto spin = f.read_dataset<double>("/particles/spin").values;
+  const auto time = f.read_dataset<double>("/particles/time").values;
+  const auto radius = f.read_dataset<double>("/particles/radius").values;
+  const auto inv_mass = f.read_dataset<double>("/particles/inv_mass").values;
+  const auto inv_inertia = f.read_dataset<double>("/particles/inv_inertia").values;
+  const auto last = f.read_dataset<double>("/particles/last_contact").values;
+  const auto contacts = f.read_dataset<std::uint64_t>("/particles/contacts").values;
+  const auto cell = f.read_dataset<std::int32_t>("/particles/cell").values;
+  const std::size_t n = time.size();
+  if (static_cast<std::int64_t>(n) != scene.particles)
+    throw std::runtime_error("checkpoint '" + path + "' holds a different number of spheres");
+
+  Particles ps(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Particle& p = ps[i];
+    p.position = Vec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+    p.velocity = Vec3(vel[3 * i], vel[3 * i + 1], vel[3 * i + 2]);
+    p.spin = Vec3(spin[3 * i], spin[3 * i + 1], spin[3 * i + 2]);
+    p.time = time[i];
+    p.radius = radius[i];
+    p.inv_mass = inv_mass[i];
+    p.inv_inertia = inv_inertia[i];
+    p.last_contact = last[i];
+    p.contacts = contacts[i];
+    p.cell = cell[i];
+  }
+  const auto et = f.read_dataset<double>("/events/time").values;
+  const auto ek = f.read_dataset<std::uint8_t>("/events/kind").values;
+  const auto ep = f.read_dataset<std::int32_t>("/events/partner").values;
+  const auto ec = f.read_dataset<std::uint64_t>("/events/partner_contacts").values;
+  std::vector<Event> events(n);
+  for (std::size_t i = 0; i < n; ++i) events[i] = {et[i], static_cast<EventKind>(ek[i]), ep[i], ec[i]};
+
+  EventCounts counts;
+  for (int k = 0; k < 7; ++k)
+    *count_fields(counts, k) = f.read_attribute<std::uint64_t>("/", std::string("count_") + count_names[k]);
+  Diagnostics diag;
+  diag.deepest_overlap = f.read_attribute<double>("/", "deepest_overlap");
+  diag.floor_kicks = f.read_attribute<std::uint64_t>("/", "floor_kicks");
+  diag.tc_elastic = f.read_attribute<std::uint64_t>("/", "tc_elastic");
+
+  RunRecord record;
+  record.wall_seconds = f.read_attribute<double>("/", "wall_seconds");
+  record.next_sample = f.read_attribute<std::int64_t>("/", "next_sample");
+  const auto cyc = f.read_dataset<std::int64_t>("/cycles/cycle").values;
+  const auto ct = f.read_dataset<double>("/cycles/time").values;
+  const auto cw = f.read_dataset<double>("/cycles/wall_seconds").values;
+  std::vector<std::vector<std::uint64_t>> cc;
+  for (int k = 0; k < 7; ++k) cc.push_back(f.read_dataset<std::uint64_t>(std::string("/cycles/") + count_names[k]).values);
+  for (std::size_t r = 0; r < cyc.size(); ++r) {
+    CycleRecord row{cyc[r], ct[r], cw[r], {}};
+    for (int k = 0; k < 7; ++k) *count_fields(row.counts, k) = cc[k][r];
+    record.cycles.push_back(row);
+  }
+
+  return {Simulation(scene, std::move(ps), std::move(events), f.read_attribute<double>("/", "time"), counts, diag),
+          std::move(record)};
+}
+
+}  // namespace granular

@@ -1,0 +1,39 @@
+#pragma once
+// Checkpoints: the complete state of a run in one HDF5 file, so that a resumed
+// run continues bit for bit as the uninterrupted one would (README.md,
+// "Checkpoints"). It holds the canonical scene text (a resume under another
+// scene is refused), every sphere's delayed state, its pending event, the event
+// counters and diagnostics, and the caller's run record (cycle log rows).
+// Written atomically: write, fsync, rename (atomic_file.hpp).
+#include <string>
+#include <vector>
+
+#include "model/simulation.hpp"
+
+namespace granular {
+
+// What the run loop keeps besides the simulation: one row per finished cycle.
+struct CycleRecord {
+  std::int64_t cycle = 0;  // cycles finished
+  double time = 0.0;       // sqrt(D/g)
+  double wall_seconds = 0.0;
+  EventCounts counts;      // cumulative
+};
+
+struct RunRecord {
+  std::vector<CycleRecord> cycles;
+  std::int64_t next_sample = 1;  // the run continues at t = next_sample T / samples_per_cycle
+  double wall_seconds = 0.0;     // total so far, over every session
+};
+
+void save_checkpoint(const std::string& path, const Simulation& sim, const RunRecord& record);
+
+struct Restored {
+  Simulation simulation;
+  RunRecord record;
+};
+
+// Throws if the file's scene differs from `scene` (canonical text), naming the file.
+[[nodiscard]] Restored load_checkpoint(const std::string& path, const Scene& scene);
+
+}  // namespace granular

@@ -1,0 +1,33 @@
+#include "model/provenance.hpp"
+
+#include <ctime>
+#include <fstream>
+#include <thread>
+
+#ifndef GRANULAR_COMMIT
+#define GRANULAR_COMMIT "unknown"
+#endif
+
+namespace granular {
+
+std::string build_commit() { return GRANULAR_COMMIT; }
+
+std::string machine_class() {
+  std::ifstream cpu("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(cpu, line))
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+std::string utc_timestamp() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+}  // namespace granular

@@ -1,0 +1,12 @@
+#pragma once
+// Where a number came from: the commit the code was built from and the machine
+// class it ran on, written beside every summary (README.md, "Provenance").
+#include <string>
+
+namespace granular {
+
+[[nodiscard]] std::string build_commit();   // git describe --always --dirty at configure time
+[[nodiscard]] std::string machine_class();  // CPU model and core count, no host names or paths
+[[nodiscard]] std::string utc_timestamp();  // ISO 8601, seconds
+
+}  // namespace granular
