@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/units.hpp"
+#include <stdexcept>
 
 namespace granular {
 
@@ -18,6 +18,19 @@ CellGrid::CellGrid(double box, double min_side, double z_floor, double z_ceiling
   prev_.assign(particles, -1);
 }
 
+CellGrid CellGrid::periodic_cube(double box, double min_side, std::size_t particles) {
+  CellGrid grid;
+  grid.periodic_ = true;
+  grid.nx_ = grid.ny_ = grid.nz_ = static_cast<std::int32_t>(std::floor(box / min_side));
+  if (grid.nx_ < 3) throw std::invalid_argument("periodic cube: the box must hold at least 3 cells a side");
+  grid.side_x_ = grid.side_y_ = grid.side_z_ = box / grid.nx_;
+  grid.z_floor_ = 0.0;
+  grid.head_.assign(static_cast<std::size_t>(grid.nx_) * grid.ny_ * grid.nz_, -1);
+  grid.next_.assign(particles, -1);
+  grid.prev_.assign(particles, -1);
+  return grid;
+}
+
 std::int32_t CellGrid::cell_of(const Vec3& r) const {
   const auto clamp_floor = [](double u, std::int32_t n) {
     return static_cast<std::int32_t>(std::clamp(std::floor(u), 0.0, static_cast<double>(n - 1)));
@@ -26,35 +39,59 @@ std::int32_t CellGrid::cell_of(const Vec3& r) const {
                clamp_floor((r.z() - z_floor_) / side_z_, nz_));
 }
 
-std::int32_t CellGrid::neighbour(std::int32_t cell, Direction d) const {
+bool CellGrid::wraps(std::int32_t cell, Direction d) const {
+  if (!periodic_) return false;
+  const auto [cx, cy, cz] = coords(cell);
   switch (d) {
-    case x_down: return cell - 1;
-    case x_up: return cell + 1;
-    case y_down: return cell - nx_;
-    case y_up: return cell + nx_;
-    case z_down: return cell - nx_ * ny_;
-    case z_up: return cell + nx_ * ny_;
+    case x_down: return cx == 0;
+    case x_up: return cx == nx_ - 1;
+    case y_down: return cy == 0;
+    case y_up: return cy == ny_ - 1;
+    case z_down: return cz == 0;
+    case z_up: return cz == nz_ - 1;
+  }
+  return false;
+}
+
+std::int32_t CellGrid::neighbour(std::int32_t cell, Direction d) const {
+  const auto [cx, cy, cz] = coords(cell);
+  const auto step = [](std::int32_t i, std::int32_t delta, std::int32_t n) {
+    const std::int32_t j = i + delta;
+    return j < 0 ? j + n : (j >= n ? j - n : j);
+  };
+  switch (d) {
+    case x_down: return index(step(cx, -1, nx_), cy, cz);
+    case x_up: return index(step(cx, 1, nx_), cy, cz);
+    case y_down: return index(cx, step(cy, -1, ny_), cz);
+    case y_up: return index(cx, step(cy, 1, ny_), cz);
+    case z_down: return index(cx, cy, step(cz, -1, nz_));
+    case z_up: return index(cx, cy, step(cz, 1, nz_));
   }
   return cell;
 }
 
-CellGrid::Crossing CellGrid::next_crossing(std::int32_t cell, const Vec3& r, const Vec3& v) const {
+CellGrid::Crossing CellGrid::next_crossing(std::int32_t cell, const Vec3& r, const Vec3& v, double g) const {
   const auto [cx, cy, cz] = coords(cell);
   Crossing best;
   const auto consider = [&best](double t, Direction d) {
     if (t < best.time) best = {std::max(t, 0.0), d};
   };
   // Linear faces: a face on the box wall is no crossing (the wall comes first).
-  if (v.x() > 0.0 && cx < nx_ - 1) consider(((cx + 1) * side_x_ - r.x()) / v.x(), x_up);
-  if (v.x() < 0.0 && cx > 0) consider((cx * side_x_ - r.x()) / v.x(), x_down);
-  if (v.y() > 0.0 && cy < ny_ - 1) consider(((cy + 1) * side_y_ - r.y()) / v.y(), y_up);
-  if (v.y() < 0.0 && cy > 0) consider((cy * side_y_ - r.y()) / v.y(), y_down);
+  if (v.x() > 0.0 && (cx < nx_ - 1 || periodic_)) consider(((cx + 1) * side_x_ - r.x()) / v.x(), x_up);
+  if (v.x() < 0.0 && (cx > 0 || periodic_)) consider((cx * side_x_ - r.x()) / v.x(), x_down);
+  if (v.y() > 0.0 && (cy < ny_ - 1 || periodic_)) consider(((cy + 1) * side_y_ - r.y()) / v.y(), y_up);
+  if (v.y() < 0.0 && (cy > 0 || periodic_)) consider((cy * side_y_ - r.y()) / v.y(), y_down);
+  if (g == 0.0) {  // no gravity: z is linear too
+    if (v.z() > 0.0 && std::isfinite(layer_top(cz))) consider((layer_top(cz) - r.z()) / v.z(), z_up);
+    if (v.z() < 0.0 && std::isfinite(layer_bottom(cz))) consider((layer_bottom(cz) - r.z()) / v.z(), z_down);
+    return best;
+  }
   // Parabolic faces: up through the top if the apex reaches it, else down through the bottom.
   const double top = layer_top(cz);
   bool leaves_through_top = false;
   if (std::isfinite(top) && v.z() > 0.0) {
     const double rise = std::max(top - r.z(), 0.0);
-    const double disc = v.z() * v.z() - 2.0 * gravity * rise;
+    const double disc = v.z() * v.z() - 2.0 * g * rise;
     if (disc >= 0.0) {
       consider(2.0 * rise / (v.z() + std::sqrt(disc)), z_up);
       leaves_through_top = true;
@@ -64,8 +101,8 @@ CellGrid::Crossing CellGrid::next_crossing(std::int32_t cell, const Vec3& r, con
   if (!leaves_through_top && std::isfinite(bottom)) {
     // The positive root of g t^2/2 - vz t - drop = 0, in the form without cancellation.
     const double drop = std::max(r.z() - bottom, 0.0);
-    const double root = std::sqrt(v.z() * v.z() + 2.0 * gravity * drop);
-    if (v.z() > 0.0) consider((v.z() + root) / gravity, z_down);
+    const double root = std::sqrt(v.z() * v.z() + 2.0 * g * drop);
+    if (v.z() > 0.0) consider((v.z() + root) / g, z_down);
     else consider(root - v.z() > 0.0 ? 2.0 * drop / (root - v.z()) : 0.0, z_down);
   }
   return best;

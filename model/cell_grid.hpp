@@ -6,6 +6,10 @@
 // the top layer is open upward, so a sphere thrown arbitrarily high stays in the
 // grid (in the top layer) without growing it. Crossing a cell face is an event
 // (cell_cross), predicted here: linear in x and y, a parabola in z.
+//
+// A periodic cube (the validation gas) wraps all three axes instead: n >= 3
+// cells a side, no open layers, and a sphere leaving through a box face comes
+// back through the opposite one (wraps() says so; the caller shifts it by L).
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -28,6 +32,8 @@ class CellGrid {
   // box: side L; min_side: the largest diameter; z_floor: below any sphere centre;
   // z_ceiling: where the open top layer begins.
   CellGrid(double box, double min_side, double z_floor, double z_ceiling, std::size_t particles);
+  // A cube of side `box`, periodic in x, y and z. Throws if fewer than 3 cells fit a side.
+  static CellGrid periodic_cube(double box, double min_side, std::size_t particles);
 
   [[nodiscard]] std::int32_t cell_of(const Vec3& r) const;
   [[nodiscard]] std::array<std::int32_t, 3> coords(std::int32_t cell) const {
@@ -37,11 +43,15 @@ class CellGrid {
     return (iz * ny_ + iy) * nx_ + ix;
   }
   [[nodiscard]] std::int32_t neighbour(std::int32_t cell, Direction d) const;
+  // Whether leaving `cell` through face d wraps around the periodic cube.
+  [[nodiscard]] bool wraps(std::int32_t cell, Direction d) const;
+  [[nodiscard]] bool periodic() const { return periodic_; }
 
   // The face-crossing time of a sphere at r with velocity v (at its own time
-  // stamp) in `cell`; faces on the box walls, below the lowest layer and above
-  // the top layer are not crossings.
-  [[nodiscard]] Crossing next_crossing(std::int32_t cell, const Vec3& r, const Vec3& v) const;
+  // stamp) in `cell`, under gravity g; in the vibrated box, faces on the box
+  // walls, below the lowest layer and above the top layer are not crossings.
+  [[nodiscard]] Crossing next_crossing(std::int32_t cell, const Vec3& r, const Vec3& v,
+                                       double g = 1.0) const;
 
   void insert(std::int32_t particle, std::int32_t cell);
   void remove(std::int32_t particle, std::int32_t cell);
@@ -52,6 +62,16 @@ class CellGrid {
   template <class F>
   void for_each_neighbour(std::int32_t cell, F&& f) const {
     const auto [cx, cy, cz] = coords(cell);
+    if (periodic_) {
+      const auto wrap = [](std::int32_t i, std::int32_t n) { return i < 0 ? i + n : (i >= n ? i - n : i); };
+      for (std::int32_t dz = -1; dz <= 1; ++dz)
+        for (std::int32_t dy = -1; dy <= 1; ++dy)
+          for (std::int32_t dx = -1; dx <= 1; ++dx)
+            for (std::int32_t j = head_[index(wrap(cx + dx, nx_), wrap(cy + dy, ny_), wrap(cz + dz, nz_))]; j >= 0;
+                 j = next_[j])
+              f(j);
+      return;
+    }
     const std::int32_t x0 = cx > 0 ? cx - 1 : 0, x1 = cx < nx_ - 1 ? cx + 1 : cx;
     const std::int32_t y0 = cy > 0 ? cy - 1 : 0, y1 = cy < ny_ - 1 ? cy + 1 : cy;
     const std::int32_t z0 = cz > 0 ? cz - 1 : 0, z1 = cz < nz_ - 1 ? cz + 1 : cz;
@@ -70,22 +90,23 @@ class CellGrid {
   [[nodiscard]] double z_floor() const { return z_floor_; }
   // Bottom of layer iz (the lowest layer is open downward: -infinity).
   [[nodiscard]] double layer_bottom(std::int32_t iz) const {
-    return iz == 0 ? -std::numeric_limits<double>::infinity() : z_floor_ + iz * side_z_;
+    return iz == 0 && !periodic_ ? -std::numeric_limits<double>::infinity() : z_floor_ + iz * side_z_;
   }
   [[nodiscard]] double layer_top(std::int32_t iz) const {
-    return iz == nz_ - 1 ? std::numeric_limits<double>::infinity() : z_floor_ + (iz + 1) * side_z_;
+    return iz == nz_ - 1 && !periodic_ ? std::numeric_limits<double>::infinity() : z_floor_ + (iz + 1) * side_z_;
   }
   [[nodiscard]] bool on_wall_x(std::int32_t cell) const {
     const auto c = coords(cell);
-    return c[0] == 0 || c[0] == nx_ - 1;
+    return !periodic_ && (c[0] == 0 || c[0] == nx_ - 1);
   }
   [[nodiscard]] bool on_wall_y(std::int32_t cell) const {
     const auto c = coords(cell);
-    return c[1] == 0 || c[1] == ny_ - 1;
+    return !periodic_ && (c[1] == 0 || c[1] == ny_ - 1);
   }
   [[nodiscard]] std::size_t cells() const { return head_.size(); }
 
  private:
+  bool periodic_ = false;
   std::int32_t nx_ = 1, ny_ = 1, nz_ = 1;
   double side_x_ = 1.0, side_y_ = 1.0, side_z_ = 1.0, z_floor_ = 0.0;
   std::vector<std::int32_t> head_, next_, prev_;

@@ -85,6 +85,7 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     EventCounts counts = sim.counts();
     for (int k = 0; k < 7; ++k) f.set_attribute("/", std::string("count_") + count_names[k], *count_fields(counts, k));
     f.set_attribute("/", "deepest_overlap", sim.diagnostics().deepest_overlap);
+    f.set_attribute("/", "pair_virial", sim.diagnostics().pair_virial);
     f.set_attribute("/", "floor_kicks", sim.diagnostics().floor_kicks);
     f.set_attribute("/", "tc_elastic", sim.diagnostics().tc_elastic);
 
@@ -150,6 +151,7 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
     *count_fields(counts, k) = f.read_attribute<std::uint64_t>("/", std::string("count_") + count_names[k]);
   Diagnostics diag;
   diag.deepest_overlap = f.read_attribute<double>("/", "deepest_overlap");
+  diag.pair_virial = f.read_attribute<double>("/", "pair_virial");
   diag.floor_kicks = f.read_attribute<std::uint64_t>("/", "floor_kicks");
   diag.tc_elastic = f.read_attribute<std::uint64_t>("/", "tc_elastic");
 

@@ -22,12 +22,12 @@ struct Particle {
   std::uint64_t contacts = 0;    // changes whenever the velocity changes: invalidates events
   std::int32_t cell = -1;
 
-  [[nodiscard]] Vec3 position_at(double t) const { return flight_position(position, velocity, t - time); }
-  [[nodiscard]] Vec3 velocity_at(double t) const { return flight_velocity(velocity, t - time); }
-  void advance_to(double t) {
+  [[nodiscard]] Vec3 position_at(double t, double g) const { return flight_position(position, velocity, t - time, g); }
+  [[nodiscard]] Vec3 velocity_at(double t, double g) const { return flight_velocity(velocity, t - time, g); }
+  void advance_to(double t, double g) {
     const double dt = t - time;
-    position = flight_position(position, velocity, dt);
-    velocity = flight_velocity(velocity, dt);
+    position = flight_position(position, velocity, dt, g);
+    velocity = flight_velocity(velocity, dt, g);
     time = t;
   }
 };

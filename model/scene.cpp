@@ -42,6 +42,8 @@ void Scene::validate() const {
   require_in(contact.min_rebound_speed, "regularisation.min_rebound_speed", 0.0, 0.1);
   require_in(tc_duration, "regularisation.tc_duration", 0.0, 1.0);
   if (lid_height) require_in(*lid_height, "container.lid_height", 2.0, 1e6);
+  if (container == Container::periodic_gas && lid_height)
+    throw SceneError("scene key 'container.lid_height' is not allowed in a periodic_gas container");
   require_in(initial_speed, "initial.speed", 0.0, 10.0);
   require_in(initial_gap, "initial.gap", 0.0, 10.0);
   require_in(static_cast<double>(cycles), "run.cycles", 1, 1e7);

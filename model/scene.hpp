@@ -20,6 +20,11 @@ struct SceneError : std::runtime_error {
 
 enum class MassLaw { equal, volume };  // every sphere mass 1 (the authors' code), or m = d^3
 
+// The vibrated box of the paper (side walls, plate, gravity g = 1, optional lid),
+// or a periodic cube without gravity, plate or walls: the hard-sphere gas of the
+// validation tests.
+enum class Container { vibrated_box, periodic_gas };
+
 inline constexpr double packing_fraction = 0.58;  // phi, measured in the experiments
 
 struct Scene {
@@ -42,6 +47,7 @@ struct Scene {
                              // a sphere's previous contact are elastic; 0 = off
 
   // [container]
+  Container container = Container::vibrated_box;
   std::optional<double> lid_height;  // hard lid at this height above z = 0; none by default
 
   // [initial]
@@ -55,6 +61,9 @@ struct Scene {
   int checkpoint_every = 50;  // cycles; 0 = only at the end
 
   Scene() { contact.min_rebound_speed = 1e-4; }
+
+  // g: 1 in the vibrated box (the unit), 0 in the periodic gas.
+  [[nodiscard]] double gravity_acceleration() const { return container == Container::vibrated_box ? gravity : 0.0; }
 
   // H = P (pi/6) D^3 / (L^2 phi) and N = H / D.
   [[nodiscard]] double depth() const { return particles * (pi / 6.0) / (box * box * packing_fraction); }

@@ -18,7 +18,7 @@ const std::map<std::string, std::set<std::string>>& schema() {
       {"drive", {"gamma", "f_star"}},
       {"material", {"epsilon", "alpha", "v0", "mu", "beta0"}},
       {"regularisation", {"min_rebound_speed", "tc_duration"}},
-      {"container", {"lid_height"}},
+      {"container", {"kind", "lid_height"}},
       {"initial", {"seed", "speed", "gap"}},
       {"run", {"cycles", "samples_per_cycle", "checkpoint_every"}},
   };
@@ -136,6 +136,10 @@ Scene parse_scene(std::string_view text, std::string_view source) {
   s.contact.min_rebound_speed = in.number("regularisation", "min_rebound_speed", s.contact.min_rebound_speed);
   s.tc_duration = in.number("regularisation", "tc_duration", s.tc_duration);
 
+  const std::string kind = in.text("container", "kind", "vibrated_box");
+  if (kind == "vibrated_box") s.container = Container::vibrated_box;
+  else if (kind == "periodic_gas") s.container = Container::periodic_gas;
+  else in.fail("container.kind", "= \"" + kind + "\" is not allowed: \"vibrated_box\" or \"periodic_gas\"");
   if (in.has("container", "lid_height")) s.lid_height = in.number("container", "lid_height", 0.0);
 
   const std::int64_t seed = in.integer("initial", "seed", 0, true);
@@ -179,7 +183,10 @@ std::string to_toml(const Scene& s) {
       << "\n\n"
       << "[regularisation]\nmin_rebound_speed = " << s.contact.min_rebound_speed
       << "\ntc_duration = " << s.tc_duration << "\n\n";
-  if (s.lid_height) out << "[container]\nlid_height = " << *s.lid_height << "\n\n";
+  out << "[container]\nkind = \"" << (s.container == Container::vibrated_box ? "vibrated_box" : "periodic_gas")
+      << "\"\n";
+  if (s.lid_height) out << "lid_height = " << *s.lid_height << "\n";
+  out << "\n";
   out << "[initial]\nseed = " << s.seed << "\nspeed = " << s.initial_speed << "\ngap = " << s.initial_gap << "\n\n"
       << "[run]\ncycles = " << s.cycles << "\nsamples_per_cycle = " << s.samples_per_cycle
       << "\ncheckpoint_every = " << s.checkpoint_every << "\n";

@@ -26,7 +26,11 @@ void store(Particle& p, const ContactBody& b) {
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, Particles particles, double start)
-    : scene_(scene), drive_(scene.drive()), particles_(std::move(particles)), now_(start) {
+    : scene_(scene),
+      drive_(scene.drive()),
+      particles_(std::move(particles)),
+      now_(start),
+      gravity_(scene.gravity_acceleration()) {
   scene_.validate();
   build_grid();
   for (std::size_t i = 0; i < particles_.size(); ++i) particles_[i].cell = grid_.cell_of(particles_[i].position);
@@ -43,6 +47,7 @@ Simulation::Simulation(const Scene& scene, Particles particles, std::vector<Even
       particles_(std::move(particles)),
       events_(std::move(events)),
       now_(now),
+      gravity_(scene.gravity_acceleration()),
       counts_(counts),
       diagnostics_(diagnostics) {
   scene_.validate();
@@ -63,19 +68,32 @@ void Simulation::build_grid() {
   const double depth = scene_.depth();
   // Layers cover from below the plate's lowest point to well above a layer thrown
   // by the plate; anything higher lives in the open top layer.
+  if (scene_.container == Container::periodic_gas) {
+    grid_ = CellGrid::periodic_cube(scene_.box, 2.0 * largest_radius_, particles_.size());
+    return;
+  }
   const double floor = -drive_.amplitude - 2.0 * largest_radius_;
   const double ceiling = std::max(highest + 2.0, drive_.amplitude + 3.0 * depth + 10.0);
   grid_ = CellGrid(scene_.box, 2.0 * largest_radius_, floor, ceiling, particles_.size());
 }
 
+Vec3 Simulation::separation(const Vec3& a, const Vec3& b) const {
+  Vec3 d = a - b;
+  if (grid_.periodic()) {
+    const double L = scene_.box;
+    for (int k = 0; k < 3; ++k) d[k] -= L * std::round(d[k] / L);
+  }
+  return d;
+}
+
 void Simulation::predict(std::size_t i) {
   Particle& p = particles_[i];
-  p.advance_to(now_);
+  p.advance_to(now_, gravity_);
   const double r = p.radius;
   const Vec3& x = p.position;
   const Vec3& v = p.velocity;
 
-  const CellGrid::Crossing crossing = grid_.next_crossing(p.cell, x, v);
+  const CellGrid::Crossing crossing = grid_.next_crossing(p.cell, x, v, gravity_);
   Event best{now_ + crossing.time, EventKind::cell_cross, crossing.direction, 0};
   const auto consider = [&](double tau, EventKind kind, std::int32_t partner) {
     if (now_ + tau < best.time) best = {now_ + tau, kind, partner, 0};
@@ -91,21 +109,21 @@ void Simulation::predict(std::size_t i) {
   }
   const std::int32_t layer = grid_.coords(p.cell)[2];
   if (scene_.lid_height && grid_.layer_top(layer) + largest_radius_ >= *scene_.lid_height)
-    consider(predict_lid(*scene_.lid_height, x.z(), v.z(), r), EventKind::lid, 0);
+    consider(predict_lid(*scene_.lid_height, x.z(), v.z(), r, gravity_), EventKind::lid, 0);
 
   grid_.for_each_neighbour(p.cell, [&](std::int32_t j) {
     if (static_cast<std::size_t>(j) == i) return;
     const Particle& q = particles_[j];
     const double dt = now_ - q.time;
-    const double tau = predict_pair(x - flight_position(q.position, q.velocity, dt),
-                                    v - flight_velocity(q.velocity, dt), r + q.radius);
+    const double tau = predict_pair(separation(x, flight_position(q.position, q.velocity, dt, gravity_)),
+                                    v - flight_velocity(q.velocity, dt, gravity_), r + q.radius);
     const double t = now_ + tau;
     if (t < best.time || (t == best.time && best.kind == EventKind::pair && j < best.partner))
       best = {t, EventKind::pair, j, q.contacts};
   });
 
   // The plate last: its search stops at the best event found so far.
-  if (grid_.layer_bottom(layer) - r <= drive_.amplitude + plate_contact_tolerance) {
+  if (!grid_.periodic() && grid_.layer_bottom(layer) - r <= drive_.amplitude + plate_contact_tolerance) {
     const PlatePrediction plate = predict_plate(now_, x.z(), v.z(), r, drive_, best.time - now_);
     if (plate.contact) consider(plate.time, EventKind::plate, 0);
     else if (std::isfinite(plate.time)) consider(plate.time, EventKind::recheck, 0);
@@ -124,9 +142,9 @@ void Simulation::record(const ContactOutcome& outcome, bool elastic, double over
 void Simulation::apply_pair(std::size_t i, std::size_t j) {
   Particle& a = particles_[i];
   Particle& b = particles_[j];
-  a.advance_to(now_);
-  b.advance_to(now_);
-  const Vec3 dr = a.position - b.position;
+  a.advance_to(now_, gravity_);
+  b.advance_to(now_, gravity_);
+  const Vec3 dr = separation(a.position, b.position);
   const double distance = dr.norm();
   const Vec3 n = dr / distance;
   ContactBody ba = body_of(a), bb = body_of(b);
@@ -135,6 +153,7 @@ void Simulation::apply_pair(std::size_t i, std::size_t j) {
   store(a, ba);
   store(b, bb);
   record(out, elastic, a.radius + b.radius - distance);
+  diagnostics_.pair_virial += dr.dot(out.impulse);
   ++a.contacts;
   ++b.contacts;
   a.last_contact = b.last_contact = now_;
@@ -160,6 +179,11 @@ void Simulation::apply_boundary(std::size_t i, const Vec3& normal, const Vec3& b
 
 void Simulation::apply_cell_cross(std::size_t i, CellGrid::Direction direction) {
   Particle& p = particles_[i];
+  if (grid_.wraps(p.cell, direction)) {
+    p.advance_to(now_, gravity_);
+    const int axis = direction / 2;
+    p.position[axis] += direction % 2 == 0 ? scene_.box : -scene_.box;
+  }
   grid_.remove(static_cast<std::int32_t>(i), p.cell);
   p.cell = grid_.neighbour(p.cell, direction);
   grid_.insert(static_cast<std::int32_t>(i), p.cell);
@@ -191,7 +215,7 @@ void Simulation::step() {
       break;
     }
     case EventKind::side_wall: {
-      p.advance_to(now_);
+      p.advance_to(now_, gravity_);
       const int axis = event.partner / 2;
       const bool low = event.partner % 2 == 0;
       Vec3 n = Vec3::Zero();
@@ -202,13 +226,13 @@ void Simulation::step() {
       break;
     }
     case EventKind::lid: {
-      p.advance_to(now_);
+      p.advance_to(now_, gravity_);
       ++counts_.lid;
       apply_boundary(i, Vec3(0, 0, -1), Vec3::Zero(), p.position.z() + p.radius - *scene_.lid_height);
       break;
     }
     case EventKind::plate: {
-      p.advance_to(now_);
+      p.advance_to(now_, gravity_);
       ++counts_.plate;
       const double gap = p.position.z() - p.radius - drive_.height(now_);
       apply_boundary(i, Vec3(0, 0, 1), Vec3(0, 0, drive_.velocity(now_)), -gap);
@@ -234,14 +258,14 @@ void Simulation::run_until(double t) {
 std::vector<Vec3> Simulation::positions_at(double t) const {
   std::vector<Vec3> out;
   out.reserve(particles_.size());
-  for (const Particle& p : particles_) out.push_back(p.position_at(t));
+  for (const Particle& p : particles_) out.push_back(p.position_at(t, gravity_));
   return out;
 }
 
 std::vector<Vec3> Simulation::velocities_at(double t) const {
   std::vector<Vec3> out;
   out.reserve(particles_.size());
-  for (const Particle& p : particles_) out.push_back(p.velocity_at(t));
+  for (const Particle& p : particles_) out.push_back(p.velocity_at(t, gravity_));
   return out;
 }
 
@@ -252,12 +276,13 @@ double Simulation::deepest_overlap_now() const {
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     const Particle& p = particles_[i];
     const double R = p.radius;
-    deepest = std::max({deepest, R - r[i].x(), r[i].x() + R - scene_.box, R - r[i].y(),
-                        r[i].y() + R - scene_.box, plate + R - r[i].z()});
+    if (!grid_.periodic())
+      deepest = std::max({deepest, R - r[i].x(), r[i].x() + R - scene_.box, R - r[i].y(),
+                          r[i].y() + R - scene_.box, plate + R - r[i].z()});
     if (scene_.lid_height) deepest = std::max(deepest, r[i].z() + R - *scene_.lid_height);
     grid_.for_each_neighbour(p.cell, [&](std::int32_t j) {
       if (static_cast<std::size_t>(j) <= i) return;
-      deepest = std::max(deepest, R + particles_[j].radius - (r[i] - r[j]).norm());
+      deepest = std::max(deepest, R + particles_[j].radius - separation(r[i], r[j]).norm());
     });
   }
   return deepest;

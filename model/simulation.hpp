@@ -31,6 +31,7 @@ struct EventCounts {
 // What the regularisations did, and how deep any overlap was found at a contact.
 struct Diagnostics {
   double deepest_overlap = 0.0;   // D, the largest overlap seen at any contact
+  double pair_virial = 0.0;       // sum over pair contacts of r_12 . J_1 (m D sqrt(gD)): pressure
   std::uint64_t floor_kicks = 0;  // contacts whose rebound the floor lifted
   std::uint64_t tc_elastic = 0;   // contacts made elastic by the TC rule
 };
@@ -84,6 +85,8 @@ class Simulation {
   CellGrid grid_;
   double now_ = 0.0;
   double largest_radius_ = 0.5;
+  double gravity_ = 1.0;  // g of the container: 1, or 0 in the periodic gas
+  [[nodiscard]] Vec3 separation(const Vec3& a, const Vec3& b) const;  // a - b, nearest image if periodic
   EventCounts counts_;
   Diagnostics diagnostics_;
 };

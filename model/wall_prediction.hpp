@@ -20,12 +20,12 @@ namespace granular {
 }
 
 // The lid at height lid_z above a sphere of radius R centred at z, rising at vz.
-[[nodiscard]] inline double predict_lid(double lid_z, double z, double vz, double radius) {
+[[nodiscard]] inline double predict_lid(double lid_z, double z, double vz, double radius, double g = gravity) {
   constexpr double never = std::numeric_limits<double>::infinity();
   const double gap = lid_z - z - radius;
   if (vz <= 0.0) return never;
   if (gap <= 0.0) return 0.0;
-  const double disc = vz * vz - 2.0 * gravity * gap;
+  const double disc = vz * vz - 2.0 * g * gap;
   if (disc < 0.0) return never;
   return 2.0 * gap / (vz + std::sqrt(disc));
 }

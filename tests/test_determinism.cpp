@@ -1,0 +1,146 @@
+// Determinism: the same scene and seed give the same bits, and a run stopped
+// and resumed from a checkpoint (at a cycle boundary, or mid-cycle by a stop
+// request as from SIGINT) ends bit for bit where the uninterrupted run ends.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "model/hdf5_file.hpp"
+#include "model/initial_condition.hpp"
+#include "model/run.hpp"
+#include "support.hpp"
+
+namespace granular {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempFolder {
+ public:
+  TempFolder() : path_(fs::temp_directory_path() / ("granular-test-" + std::to_string(::getpid()) + "-" +
+                                                    std::to_string(counter_++))) {
+    fs::create_directories(path_);
+  }
+  ~TempFolder() { fs::remove_all(path_); }
+  [[nodiscard]] std::string str(const std::string& sub = "") const { return (path_ / sub).string(); }
+
+ private:
+  static inline int counter_ = 0;
+  fs::path path_;
+};
+
+Scene determinism_scene(std::int64_t cycles) {
+  Scene s = testing::small_scene(800, 12.0, 3.0, 0.44);
+  s.cycles = cycles;
+  s.samples_per_cycle = 8;
+  s.checkpoint_every = 0;
+  s.seed = 11;
+  return s;
+}
+
+bool same_bits(const Particles& a, const Particles& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Particle &p = a[i], &q = b[i];
+    const bool same = std::memcmp(p.position.data(), q.position.data(), 3 * sizeof(double)) == 0 &&
+                      std::memcmp(p.velocity.data(), q.velocity.data(), 3 * sizeof(double)) == 0 &&
+                      std::memcmp(p.spin.data(), q.spin.data(), 3 * sizeof(double)) == 0 &&
+                      std::memcmp(&p.time, &q.time, sizeof(double)) == 0 && p.contacts == q.contacts &&
+                      p.cell == q.cell;
+    if (!same) return false;
+  }
+  return true;
+}
+
+// The particle datasets of two checkpoints, compared bit for bit.
+void expect_same_checkpoint_state(const std::string& a, const std::string& b) {
+  const H5File fa = H5File::open_read(a), fb = H5File::open_read(b);
+  for (const char* name : {"/particles/position", "/particles/velocity", "/particles/spin", "/particles/time",
+                           "/events/time"}) {
+    const auto va = fa.read_dataset<double>(name).values, vb = fb.read_dataset<double>(name).values;
+    ASSERT_EQ(va.size(), vb.size()) << name;
+    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)), 0) << name << " differs";
+  }
+  EXPECT_EQ(fa.read_dataset<std::uint64_t>("/particles/contacts").values,
+            fb.read_dataset<std::uint64_t>("/particles/contacts").values);
+  EXPECT_EQ(fa.read_attribute<std::uint64_t>("/", "count_pair"), fb.read_attribute<std::uint64_t>("/", "count_pair"));
+  EXPECT_EQ(fa.read_attribute<double>("/", "time"), fb.read_attribute<double>("/", "time"));
+}
+
+TEST(Determinism, SameSceneAndSeedGiveTheSameBits) {
+  const Scene s = determinism_scene(3);
+  Simulation one(s, make_initial_layer(s)), two(s, make_initial_layer(s));
+  one.run_until(3 * s.period());
+  two.run_until(3 * s.period());
+  EXPECT_GT(one.counts().pair, 10000u);
+  EXPECT_TRUE(same_bits(one.particles(), two.particles()));
+  EXPECT_EQ(one.counts().all(), two.counts().all());
+}
+
+TEST(Determinism, AnotherSeedGivesAnotherRun) {
+  Scene s = determinism_scene(1);
+  Simulation one(s, make_initial_layer(s));
+  s.seed = 12;
+  Simulation two(s, make_initial_layer(s));
+  one.run_until(s.period());
+  two.run_until(s.period());
+  EXPECT_FALSE(same_bits(one.particles(), two.particles()));
+}
+
+TEST(Determinism, SamplingDoesNotChangeTheRun) {
+  const Scene s = determinism_scene(2);
+  Simulation coarse(s, make_initial_layer(s)), fine(s, make_initial_layer(s));
+  coarse.run_until(2 * s.period());
+  for (int k = 1; k <= 200; ++k) fine.run_until(k * 2 * s.period() / 200);
+  EXPECT_TRUE(same_bits(coarse.particles(), fine.particles()));
+}
+
+TEST(Determinism, TwentyCyclesStraightEqualTenCheckpointResumeTen) {
+  TempFolder tmp;
+  Scene s = determinism_scene(20);
+  s.checkpoint_every = 10;
+  const RunResult straight = run_scene(s, {tmp.str("straight"), false, false});
+  ASSERT_EQ(straight.status, RunStatus::finished);
+  // The same scene stopped right after cycle 10 (its checkpoint), then resumed.
+  const std::string folder = tmp.str("resumed");
+  const RunResult part = run_scene(s, {folder, false, false}, [&](const Simulation&, std::int64_t sample, double) {
+    if (sample == 10 * s.samples_per_cycle) request_stop();
+  });
+  clear_stop();
+  ASSERT_EQ(part.status, RunStatus::interrupted);
+  EXPECT_EQ(part.record.cycles.size(), 10u);
+  const RunResult rest = run_scene(s, {folder, true, false});
+  ASSERT_EQ(rest.status, RunStatus::finished);
+  EXPECT_EQ(rest.record.cycles.size(), 20u);
+  EXPECT_EQ(rest.counts.all(), straight.counts.all());
+  expect_same_checkpoint_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+}
+
+TEST(Determinism, MidCycleStopAndResumeEqualsStraightRun) {
+  TempFolder tmp;
+  const Scene s = determinism_scene(4);
+  const RunResult straight = run_scene(s, {tmp.str("straight"), false, false});
+  const std::string folder = tmp.str("stopped");
+  const RunResult part = run_scene(s, {folder, false, false}, [](const Simulation&, std::int64_t sample, double) {
+    if (sample == 13) request_stop();  // 1 5/8 cycles in
+  });
+  clear_stop();
+  ASSERT_EQ(part.status, RunStatus::interrupted);
+  const RunResult rest = run_scene(s, {folder, true, false});
+  ASSERT_EQ(rest.status, RunStatus::finished);
+  EXPECT_EQ(rest.counts.all(), straight.counts.all());
+  expect_same_checkpoint_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+}
+
+TEST(Determinism, ResumeUnderAnotherSceneIsRefused) {
+  TempFolder tmp;
+  Scene s = determinism_scene(1);
+  s.particles = 200;
+  run_scene(s, {tmp.str("run"), false, false});
+  s.gamma = 3.5;
+  EXPECT_THROW(run_scene(s, {tmp.str("run"), true, false}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace granular
