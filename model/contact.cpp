@@ -32,7 +32,7 @@ ContactOutcome resolve_contact(ContactBody& one, ContactBody& two, const Vec3& n
   const double sliding_factor = ut_norm > 0.0 ? law.mu * jn * inv_mt / ut_norm : sticking_factor;
   out.sticking = sticking_factor <= sliding_factor;
   const double one_plus_beta = out.sticking ? sticking_factor : sliding_factor;
-  const Vec3 jt = ut_norm > 0.0 ? Vec3(-one_plus_beta / inv_mt * ut) : Vec3::Zero();
+  const Vec3 jt = ut_norm > 0.0 && !elastic ? Vec3(-one_plus_beta / inv_mt * ut) : Vec3::Zero();
 
   out.impulse = jn * n + jt;
   const Vec3 n_cross_j = n.cross(out.impulse);

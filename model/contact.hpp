@@ -55,8 +55,9 @@ struct ContactOutcome {
   bool floored = false;         // the rebound floor lifted the rebound speed
 };
 
-// Applies the contact to both bodies in place. `elastic` forces e = 1 (used by
-// the TC regularisation; the tangential rule is unchanged).
+// Applies the contact to both bodies in place. `elastic` makes it dissipate
+// nothing, e = 1 and no tangential impulse (the TC regularisation: an energy-
+// conserving contact, as the smooth elastic spheres of Luding & McNamara 1998).
 ContactOutcome resolve_contact(ContactBody& one, ContactBody& two, const Vec3& normal,
                                const ContactLaw& law, bool elastic = false);
 

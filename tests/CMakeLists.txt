@@ -9,6 +9,7 @@ file(GLOB reference_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/refere
 add_library(test_support STATIC ${reference_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support.cpp)
 target_link_libraries(test_support PUBLIC granular_model GTest::gtest)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(src IN LISTS test_sources slow_sources)
   get_filename_component(name ${src} NAME_WE)

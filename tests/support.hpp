@@ -20,4 +20,23 @@ double kinetic_energy(const Particles& particles, const std::vector<Vec3>& veloc
 // The deepest overlap among all pairs, by brute force over every pair at time t.
 double brute_force_deepest_overlap(const Simulation& sim, double t);
 
+// The overlap the hard cases allow (DESIGN.md section 6, "Robustness"), in D.
+inline constexpr double overlap_limit = 1e-9;
+
+// Runs to t_end unless the event budget runs out first (a stall); returns
+// whether t_end was reached.
+bool run_within_budget(Simulation& sim, double t_end, std::uint64_t budget);
+
+// Every state finite, and no overlap deeper than overlap_limit, now or at any contact.
+void expect_sound(const Simulation& sim);
+
+// A hard-sphere gas in the periodic cube: N spheres of diameter 1 on a simple
+// cubic lattice at packing fraction phi, Maxwellian velocities at temperature T
+// (m = 1), zero total momentum, scaled to T exactly.
+struct Gas {
+  Scene scene;
+  Particles particles;
+};
+Gas make_gas(int per_side, double phi, double temperature, std::uint64_t seed);
+
 }  // namespace granular::testing
