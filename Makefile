@@ -23,7 +23,7 @@ test-slow: build
 	cd $(BUILD) && ctest -L slow --output-on-failure --timeout 7200
 
 bench: build
-	$(BUILD)/bench/engine_bench
+	cd $(BUILD) && bench/engine_bench $(BENCH_FLAGS)
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log

@@ -1,1 +1,106 @@
-int main() { return 0; }
+// engine_bench: wall seconds per drive cycle of the engine on the paper's scenes.
+//
+// Each scene is warmed up past the first cycles' transient (the layer starts as
+// a loose lattice and needs a few cycles to land and start bouncing as a body);
+// the warmed-up state is cached as a checkpoint in the build folder, so a rerun
+// measures at once. Then it runs --cycles cycles and prints a table. Speeds on a
+// shared machine are noisy: compare them as ratios within one run.
+//
+//   engine_bench [--scene FILE ...] [--warmup N] [--cycles N] [--cache DIR]
+#include <sys/resource.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "model/checkpoint.hpp"
+#include "model/initial_condition.hpp"
+#include "model/provenance.hpp"
+#include "model/scene_file.hpp"
+
+using namespace granular;
+
+namespace {
+
+struct Measurement {
+  std::string name;
+  std::int64_t particles = 0;
+  double cycles = 0, wall = 0;
+  EventCounts counts;
+};
+
+double peak_memory_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+Simulation warmed_up(const Scene& scene, int warmup, const std::string& cache) {
+  const std::string path = cache + "/" + std::to_string(std::hash<std::string>{}(to_toml(scene))) + "-warm" +
+                           std::to_string(warmup) + ".h5";
+  if (std::filesystem::exists(path)) {
+    try {
+      return std::move(load_checkpoint(path, scene).simulation);
+    } catch (const std::exception&) {
+      // a stale cache entry: warm up again
+    }
+  }
+  Simulation sim(scene, make_initial_layer(scene));
+  std::fprintf(stderr, "warming up %d cycles (cached in %s)\n", warmup, path.c_str());
+  sim.run_until(warmup * scene.period());
+  std::filesystem::create_directories(cache);
+  save_checkpoint(path, sim, {});
+  return sim;
+}
+
+Measurement measure(const std::string& file, int warmup, int cycles, const std::string& cache) {
+  const Scene scene = load_scene(file);
+  Simulation sim = warmed_up(scene, warmup, cache);
+  const EventCounts before = sim.counts();
+  const double t0 = sim.time();
+  const auto start = std::chrono::steady_clock::now();
+  sim.run_until(t0 + cycles * scene.period());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EventCounts c = sim.counts();
+  c.pair -= before.pair, c.side_wall -= before.side_wall, c.lid -= before.lid, c.plate -= before.plate;
+  c.cell_cross -= before.cell_cross, c.recheck -= before.recheck, c.stale -= before.stale;
+  return {std::filesystem::path(file).stem().string(), scene.particles, static_cast<double>(cycles), wall, c};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"engine_bench: seconds per drive cycle on the paper's scenes"};
+  std::vector<std::string> scenes{std::string(GRANULAR_SOURCE_DIR) + "/configs/scene_b.toml"};
+  int warmup = 3, cycles = 3;
+  std::string cache = "bench_cache";
+  app.add_option("--scene", scenes, "scene files to time; the last one gives the closing lines");
+  app.add_option("--warmup", warmup, "cycles run before timing")->check(CLI::Range(0, 10000));
+  app.add_option("--cycles", cycles, "cycles timed")->check(CLI::Range(1, 10000));
+  app.add_option("--cache", cache, "folder for warmed-up checkpoints");
+  CLI11_PARSE(app, argc, argv);
+
+  std::printf("engine_bench, commit %s, %s, %s\n", build_commit().c_str(), machine_class().c_str(),
+              utc_timestamp().c_str());
+  std::printf("%-10s %7s %8s %12s %10s %10s %10s %12s %10s %9s\n", "scene", "P", "s/cycle", "collisions/s",
+              "pair/s", "wall/s", "plate/s", "bookkeep/s", "coll/P/cyc", "ns/coll");
+  Measurement last;
+  for (const std::string& file : scenes) {
+    last = measure(file, warmup, cycles, cache);
+    const EventCounts& c = last.counts;
+    const double w = last.wall;
+    std::printf("%-10s %7lld %8.3f %12.4g %10.4g %10.4g %10.4g %12.4g %10.1f %9.1f\n", last.name.c_str(),
+                static_cast<long long>(last.particles), w / last.cycles, c.physical() / w, c.pair / w,
+                (c.side_wall + c.lid) / w, c.plate / w, c.bookkeeping() / w,
+                (2.0 * c.pair + c.side_wall + c.lid + c.plate) / (last.cycles * last.particles),
+                1e9 * w / c.physical());
+  }
+  std::printf("bookkeeping: cell crossings %llu, rechecks %llu, stale pair events %llu (last scene)\n",
+              static_cast<unsigned long long>(last.counts.cell_cross),
+              static_cast<unsigned long long>(last.counts.recheck), static_cast<unsigned long long>(last.counts.stale));
+  std::printf("peak memory: %.1f MiB (%.0f bytes per sphere of the last scene)\n", peak_memory_mib(),
+              peak_memory_mib() * 1048576.0 / last.particles);
+  std::printf("s/cycle: %.4f\n", last.wall / last.cycles);
+  std::printf("collisions/s: %.4g\n", last.counts.physical() / last.wall);
+}

@@ -45,6 +45,7 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     f.set_attribute("/", "format_version", format_version);
     f.set_attribute("/", "scene", to_toml(sim.scene()));
     f.set_attribute("/", "time", sim.time());
+    f.set_attribute("/", "next_reorder", sim.next_reorder());
     f.set_attribute("/", "wall_seconds", record.wall_seconds);
     f.set_attribute("/", "next_sample", record.next_sample);
 
@@ -65,6 +66,7 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     scalar("last_contact", [](const Particle& p) { return p.last_contact; });
     scalar("contacts", [](const Particle& p) { return p.contacts; });
     scalar("cell", [](const Particle& p) { return p.cell; });
+    scalar("id", [](const Particle& p) { return p.id; });
 
     const auto& evs = sim.events();
     std::vector<double> et;
@@ -121,6 +123,7 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
   const auto last = f.read_dataset<double>("/particles/last_contact").values;
   const auto contacts = f.read_dataset<std::uint64_t>("/particles/contacts").values;
   const auto cell = f.read_dataset<std::int32_t>("/particles/cell").values;
+  const auto id = f.read_dataset<std::int32_t>("/particles/id").values;
   const std::size_t n = time.size();
   if (static_cast<std::int64_t>(n) != scene.particles)
     throw std::runtime_error("checkpoint '" + path + "' holds a different number of spheres");
@@ -138,6 +141,7 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
     p.last_contact = last[i];
     p.contacts = contacts[i];
     p.cell = cell[i];
+    p.id = id[i];
   }
   const auto et = f.read_dataset<double>("/events/time").values;
   const auto ek = f.read_dataset<std::uint8_t>("/events/kind").values;
@@ -169,7 +173,8 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
     record.cycles.push_back(row);
   }
 
-  return {Simulation(scene, std::move(ps), std::move(events), f.read_attribute<double>("/", "time"), counts, diag),
+  return {Simulation(scene, std::move(ps), std::move(events), f.read_attribute<double>("/", "time"), counts, diag,
+                     f.read_attribute<double>("/", "next_reorder")),
           std::move(record)};
 }
 

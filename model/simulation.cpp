@@ -30,8 +30,11 @@ Simulation::Simulation(const Scene& scene, Particles particles, double start)
       drive_(scene.drive()),
       particles_(std::move(particles)),
       now_(start),
+      next_reorder_(start + reorder_interval),
       gravity_(scene.gravity_acceleration()) {
   scene_.validate();
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_[i].id < 0) particles_[i].id = static_cast<std::int32_t>(i);
   build_grid();
   for (std::size_t i = 0; i < particles_.size(); ++i) particles_[i].cell = grid_.cell_of(particles_[i].position);
   for (std::size_t i = 0; i < particles_.size(); ++i) grid_.insert(static_cast<std::int32_t>(i), particles_[i].cell);
@@ -41,12 +44,13 @@ Simulation::Simulation(const Scene& scene, Particles particles, double start)
 }
 
 Simulation::Simulation(const Scene& scene, Particles particles, std::vector<Event> events, double now,
-                       EventCounts counts, Diagnostics diagnostics)
+                       EventCounts counts, Diagnostics diagnostics, double next_reorder)
     : scene_(scene),
       drive_(scene.drive()),
       particles_(std::move(particles)),
       events_(std::move(events)),
       now_(now),
+      next_reorder_(next_reorder),
       gravity_(scene.gravity_acceleration()),
       counts_(counts),
       diagnostics_(diagnostics) {
@@ -115,9 +119,16 @@ void Simulation::predict(std::size_t i) {
     if (static_cast<std::size_t>(j) == i) return;
     const Particle& q = particles_[j];
     const double dt = now_ - q.time;
-    const double tau = predict_pair(separation(x, flight_position(q.position, q.velocity, dt, gravity_)),
-                                    v - flight_velocity(q.velocity, dt, gravity_), r + q.radius);
-    const double t = now_ + tau;
+    const Vec3 dr = separation(x, flight_position(q.position, q.velocity, dt, gravity_));
+    const Vec3 dv = v - flight_velocity(q.velocity, dt, gravity_);
+    // Cheap rejection before the square root: the contact time is at least the
+    // root c / (-2b) of the quadratic's linear part (c = |dr|^2 - sigma^2, b = dr.dv).
+    const double b = dr.dot(dv);
+    if (b >= 0.0) return;
+    const double sigma = r + q.radius;
+    const double c = dr.squaredNorm() - sigma * sigma;
+    if (c > -2.0 * b * (best.time - now_)) return;
+    const double t = now_ + predict_pair(dr, dv, sigma);
     if (t < best.time || (t == best.time && best.kind == EventKind::pair && j < best.partner))
       best = {t, EventKind::pair, j, q.contacts};
   });
@@ -191,7 +202,34 @@ void Simulation::apply_cell_cross(std::size_t i, CellGrid::Direction direction) 
   predict(i);
 }
 
+void Simulation::reorder_by_cell() {
+  const std::size_t n = particles_.size();
+  std::vector<std::int32_t> order(n);  // new index -> old index
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::int32_t>(i);
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    return particles_[a].cell != particles_[b].cell ? particles_[a].cell < particles_[b].cell : a < b;
+  });
+  std::vector<std::int32_t> renamed(n);  // old index -> new index
+  for (std::size_t k = 0; k < n; ++k) renamed[order[k]] = static_cast<std::int32_t>(k);
+  Particles particles(n);
+  std::vector<Event> events(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    particles[k] = particles_[order[k]];
+    events[k] = events_[order[k]];
+    if (events[k].kind == EventKind::pair) events[k].partner = renamed[events[k].partner];
+  }
+  particles_ = std::move(particles);
+  events_ = std::move(events);
+  build_grid();
+  for (std::size_t k = n; k-- > 0;) grid_.insert(static_cast<std::int32_t>(k), particles_[k].cell);
+  for (std::size_t k = 0; k < n; ++k) tree_.set(k, events_[k].time);
+}
+
 void Simulation::step() {
+  if (tree_.earliest_time() > next_reorder_) {
+    reorder_by_cell();
+    next_reorder_ += reorder_interval;
+  }
   const std::size_t i = tree_.earliest();
   const Event event = events_[i];
   if (!(event.time >= now_)) {

@@ -7,6 +7,10 @@
 // states alone (ties go to the lower index), so the same scene and seed give
 // the same bits, and a run restored from a checkpoint (states + pending events)
 // continues exactly as the uninterrupted one.
+//
+// Locality: every `reorder_interval` time units the spheres are renumbered in
+// cell order, so that the candidates of a prediction lie close in memory. It
+// changes indices, not states; Particle::id keeps each sphere's identity.
 #include <cstdint>
 #include <vector>
 
@@ -42,7 +46,9 @@ class Simulation {
   Simulation(const Scene& scene, Particles particles, double start = 0.0);
   // Restores a run exactly: states, pending events, counters (checkpoint.hpp).
   Simulation(const Scene& scene, Particles particles, std::vector<Event> events, double now,
-             EventCounts counts, Diagnostics diagnostics);
+             EventCounts counts, Diagnostics diagnostics, double next_reorder);
+
+  static constexpr double reorder_interval = 5.0;  // sqrt(D/g), about one drive cycle of the paper
 
   // Processes every event with time <= t, then sets the clock to t.
   void run_until(double t);
@@ -59,6 +65,7 @@ class Simulation {
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] const PlateDrive& drive() const { return drive_; }
   [[nodiscard]] const CellGrid& grid() const { return grid_; }
+  [[nodiscard]] double next_reorder() const { return next_reorder_; }
 
   // Every sphere brought to time t (t >= the latest stamp) without changing the stored states.
   [[nodiscard]] std::vector<Vec3> positions_at(double t) const;
@@ -68,6 +75,7 @@ class Simulation {
 
  private:
   void build_grid();
+  void reorder_by_cell();
   void predict(std::size_t i);
   void apply_pair(std::size_t i, std::size_t j);
   void apply_boundary(std::size_t i, const Vec3& normal, const Vec3& boundary_velocity, double overlap);
@@ -84,6 +92,7 @@ class Simulation {
   EventTree tree_;
   CellGrid grid_;
   double now_ = 0.0;
+  double next_reorder_ = 0.0;
   double largest_radius_ = 0.5;
   double gravity_ = 1.0;  // g of the container: 1, or 0 in the periodic gas
   [[nodiscard]] Vec3 separation(const Vec3& a, const Vec3& b) const;  // a - b, nearest image if periodic
