@@ -58,6 +58,14 @@ class CellGrid {
   [[nodiscard]] std::int32_t first(std::int32_t cell) const { return head_[cell]; }
   [[nodiscard]] std::int32_t next(std::int32_t particle) const { return next_[particle]; }
 
+  // Replaces `out` with the spheres of the 27 cells around `cell` (including
+  // `cell`). Gathering them first lets the caller prefetch their states, so
+  // that their cache misses overlap instead of following one another.
+  void gather_neighbours(std::int32_t cell, std::vector<std::int32_t>& out) const {
+    out.clear();
+    for_each_neighbour(cell, [&](std::int32_t j) { out.push_back(j); });
+  }
+
   // Calls f(j) for every sphere j in the 27 cells around `cell` (including `cell`).
   template <class F>
   void for_each_neighbour(std::int32_t cell, F&& f) const {

@@ -115,23 +115,27 @@ void Simulation::predict(std::size_t i) {
   if (scene_.lid_height && grid_.layer_top(layer) + largest_radius_ >= *scene_.lid_height)
     consider(predict_lid(*scene_.lid_height, x.z(), v.z(), r, gravity_), EventKind::lid, 0);
 
-  grid_.for_each_neighbour(p.cell, [&](std::int32_t j) {
-    if (static_cast<std::size_t>(j) == i) return;
+  // Pairs: gather the neighbours first and prefetch their states, so that their
+  // cache misses overlap; then the quadratic, rejected cheaply where it can be.
+  grid_.gather_neighbours(p.cell, candidates_);
+  for (const std::int32_t j : candidates_) __builtin_prefetch(&particles_[j]);
+  for (const std::int32_t j : candidates_) {
+    if (static_cast<std::size_t>(j) == i) continue;
     const Particle& q = particles_[j];
     const double dt = now_ - q.time;
     const Vec3 dr = separation(x, flight_position(q.position, q.velocity, dt, gravity_));
     const Vec3 dv = v - flight_velocity(q.velocity, dt, gravity_);
-    // Cheap rejection before the square root: the contact time is at least the
-    // root c / (-2b) of the quadratic's linear part (c = |dr|^2 - sigma^2, b = dr.dv).
+    // Before the square root: the contact time is at least the root c / (-2b) of
+    // the quadratic's linear part (c = |dr|^2 - sigma^2, b = dr.dv).
     const double b = dr.dot(dv);
-    if (b >= 0.0) return;
+    if (b >= 0.0) continue;
     const double sigma = r + q.radius;
     const double c = dr.squaredNorm() - sigma * sigma;
-    if (c > -2.0 * b * (best.time - now_)) return;
+    if (c > -2.0 * b * (best.time - now_)) continue;
     const double t = now_ + predict_pair(dr, dv, sigma);
     if (t < best.time || (t == best.time && best.kind == EventKind::pair && j < best.partner))
       best = {t, EventKind::pair, j, q.contacts};
-  });
+  }
 
   // The plate last: its search stops at the best event found so far.
   if (!grid_.periodic() && grid_.layer_bottom(layer) - r <= drive_.amplitude + plate_contact_tolerance) {

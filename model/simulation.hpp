@@ -98,6 +98,7 @@ class Simulation {
   [[nodiscard]] Vec3 separation(const Vec3& a, const Vec3& b) const;  // a - b, nearest image if periodic
   EventCounts counts_;
   Diagnostics diagnostics_;
+  std::vector<std::int32_t> candidates_;  // scratch of predict(): the neighbours gathered
 };
 
 }  // namespace granular
