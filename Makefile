@@ -5,7 +5,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: all build deps test test-slow bench quick clean
+.PHONY: build deps test test-slow bench quick clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -21,6 +21,10 @@ test: build
 # The long validations, opt-in.
 test-slow: build
 	cd $(BUILD) && ctest -L slow --output-on-failure --timeout 7200
+
+# The quick preset: Figure 1 scene (b) at reduced scale, resumed if interrupted.
+quick: build
+	$(BIN)/granular run configs/quick/scene_b.toml --out data/quick/scene_b --resume
 
 bench: build
 	cd $(BUILD) && bench/engine_bench $(BENCH_FLAGS)
