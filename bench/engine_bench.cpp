@@ -54,7 +54,7 @@ Simulation warmed_up(const Scene& scene, int warmup, const std::string& cache) {
   return sim;
 }
 
-Measurement measure(const std::string& file, int warmup, int cycles, const std::string& cache) {
+Measurement measure(const std::string& file, int warmup, double cycles, const std::string& cache) {
   const Scene scene = load_scene(file);
   Simulation sim = warmed_up(scene, warmup, cache);
   const EventCounts before = sim.counts();
@@ -65,7 +65,7 @@ Measurement measure(const std::string& file, int warmup, int cycles, const std::
   EventCounts c = sim.counts();
   c.pair -= before.pair, c.side_wall -= before.side_wall, c.lid -= before.lid, c.plate -= before.plate;
   c.cell_cross -= before.cell_cross, c.recheck -= before.recheck, c.stale -= before.stale;
-  return {std::filesystem::path(file).stem().string(), scene.particles, static_cast<double>(cycles), wall, c};
+  return {std::filesystem::path(file).stem().string(), scene.particles, cycles, wall, c};
 }
 
 }  // namespace
@@ -73,11 +73,13 @@ Measurement measure(const std::string& file, int warmup, int cycles, const std::
 int main(int argc, char** argv) {
   CLI::App app{"engine_bench: seconds per drive cycle on the paper's scenes"};
   std::vector<std::string> scenes{std::string(GRANULAR_SOURCE_DIR) + "/configs/scene_b.toml"};
-  int warmup = 3, cycles = 3;
+  int warmup = 3;
+  double cycles = 3;
   std::string cache = "bench_cache";
   app.add_option("--scene", scenes, "scene files to time; the last one gives the closing lines");
   app.add_option("--warmup", warmup, "cycles run before timing")->check(CLI::Range(0, 10000));
-  app.add_option("--cycles", cycles, "cycles timed")->check(CLI::Range(1, 10000));
+  app.add_option("--cycles", cycles, "cycles timed (a fraction is fine, e.g. under callgrind)")
+      ->check(CLI::Range(1e-3, 1e4));
   app.add_option("--cache", cache, "folder for warmed-up checkpoints");
   CLI11_PARSE(app, argc, argv);
 

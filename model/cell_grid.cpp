@@ -16,6 +16,14 @@ CellGrid::CellGrid(double box, double min_side, double z_floor, double z_ceiling
   head_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_, -1);
   next_.assign(particles, -1);
   prev_.assign(particles, -1);
+  tabulate_offsets();
+}
+
+void CellGrid::tabulate_offsets() {
+  std::size_t k = 0;
+  for (std::int32_t dz = -1; dz <= 1; ++dz)
+    for (std::int32_t dy = -1; dy <= 1; ++dy)
+      for (std::int32_t dx = -1; dx <= 1; ++dx) offsets_[k++] = (dz * ny_ + dy) * nx_ + dx;
 }
 
 CellGrid CellGrid::periodic_cube(double box, double min_side, std::size_t particles) {

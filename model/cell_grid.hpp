@@ -61,9 +61,29 @@ class CellGrid {
   // Replaces `out` with the spheres of the 27 cells around `cell` (including
   // `cell`). Gathering them first lets the caller prefetch their states, so
   // that their cache misses overlap instead of following one another.
-  void gather_neighbours(std::int32_t cell, std::vector<std::int32_t>& out) const {
-    out.clear();
-    for_each_neighbour(cell, [&](std::int32_t j) { out.push_back(j); });
+  // Returns how many were written to the front of `out`, which grows as needed
+  // and is never shrunk (the caller keeps it as scratch). Interior cells (most
+  // of them) take a table of the 27 index offsets; cells on the box's faces, the
+  // open layers and the periodic cube take the general loop.
+  std::size_t gather_neighbours(std::int32_t cell, std::vector<std::int32_t>& out) const {
+    std::size_t n = 0, room = out.size();
+    std::int32_t* slot = out.data();
+    const auto put = [&](std::int32_t j) {
+      if (n == room) {
+        out.resize(2 * n + 64);
+        slot = out.data();
+        room = out.size();
+      }
+      slot[n++] = j;
+    };
+    const auto [cx, cy, cz] = coords(cell);
+    if (periodic_ || cx == 0 || cx == nx_ - 1 || cy == 0 || cy == ny_ - 1 || cz == 0 || cz == nz_ - 1) {
+      for_each_neighbour(cell, put);
+      return n;
+    }
+    for (const std::int32_t offset : offsets_)
+      for (std::int32_t j = head_[cell + offset]; j >= 0; j = next_[j]) put(j);
+    return n;
   }
 
   // Calls f(j) for every sphere j in the 27 cells around `cell` (including `cell`).
@@ -118,6 +138,8 @@ class CellGrid {
   std::int32_t nx_ = 1, ny_ = 1, nz_ = 1;
   double side_x_ = 1.0, side_y_ = 1.0, side_z_ = 1.0, z_floor_ = 0.0;
   std::vector<std::int32_t> head_, next_, prev_;
+  std::array<std::int32_t, 27> offsets_{};  // index offsets of the 27 cells around an interior cell
+  void tabulate_offsets();
 };
 
 }  // namespace granular

@@ -117,9 +117,11 @@ void Simulation::predict(std::size_t i) {
 
   // Pairs: gather the neighbours first and prefetch their states, so that their
   // cache misses overlap; then the quadratic, rejected cheaply where it can be.
-  grid_.gather_neighbours(p.cell, candidates_);
-  for (const std::int32_t j : candidates_) __builtin_prefetch(&particles_[j]);
-  for (const std::int32_t j : candidates_) {
+  const std::size_t count = grid_.gather_neighbours(p.cell, candidates_);
+  const std::int32_t* candidates = candidates_.data();
+  for (std::size_t k = 0; k < count; ++k) __builtin_prefetch(&particles_[candidates[k]]);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::int32_t j = candidates[k];
     if (static_cast<std::size_t>(j) == i) continue;
     const Particle& q = particles_[j];
     const double dt = now_ - q.time;
