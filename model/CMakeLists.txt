@@ -8,6 +8,9 @@ target_include_directories(granular_model PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(granular_model PUBLIC EIGEN_DONT_PARALLELIZE)
 
 # The commit a binary was built from, for the provenance of every summary.
+# The index is refreshed first: a file touched but unchanged is not "dirty".
+execute_process(COMMAND git update-index -q --refresh WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_QUIET ERROR_QUIET)
 execute_process(COMMAND git describe --always --dirty --abbrev=12
                 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE granular_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
