@@ -42,8 +42,9 @@ int run(const std::string& path, const std::string& out, bool resume, bool quiet
   if (cycles > 0)
     std::printf("collisions per particle per cycle: %.2f\n",
                 (2.0 * c.pair + c.side_wall + c.lid + c.plate) / (cycles * scene.particles));
-  std::printf("deepest overlap at a contact: %.3e D; rebound-floor kicks: %llu; TC elastic: %llu\n",
-              r.diagnostics.deepest_overlap, static_cast<unsigned long long>(r.diagnostics.floor_kicks),
+  std::printf("deepest overlap at a contact: %.3e D, in the final state: %.3e D; rebound-floor kicks: %llu; "
+              "TC elastic: %llu\n",
+              r.diagnostics.deepest_overlap, r.final_overlap, static_cast<unsigned long long>(r.diagnostics.floor_kicks),
               static_cast<unsigned long long>(r.diagnostics.tc_elastic));
   std::printf("outputs in %s/: checkpoint.h5, cycles.csv, scene.toml\n", folder.c_str());
   return r.status == RunStatus::finished ? 0 : 130;

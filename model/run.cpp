@@ -137,6 +137,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, const Observe
   result.counts = sim->counts();
   result.diagnostics = sim->diagnostics();
   result.time = sim->time();
+  result.final_overlap = sim->deepest_overlap_now();
   return result;
 }
 

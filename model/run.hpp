@@ -34,6 +34,7 @@ struct RunResult {
   EventCounts counts;
   Diagnostics diagnostics;
   double time = 0.0;
+  double final_overlap = 0.0;  // deepest overlap in the final state, by a full scan (D)
 };
 
 RunResult run_scene(const Scene& scene, const RunOptions& options, const Observer& observe = {});
