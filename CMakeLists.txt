@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # Pinned numbers must not depend on value-changing optimisations: no -ffast-math,
-# and no fused multiply-add contraction, so the bits are the same on every x86-64.
+# and no fused multiply-add contraction, so the bits depend only on the compiler
+# and the maths library (sin, cos, pow), not on the instruction set.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 # GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -20,9 +21,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
-find_package(CLI11 CONFIG QUIET)
+find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark QUIET)
 
 add_subdirectory(model)
 add_subdirectory(experiments)

@@ -1,5 +1,5 @@
 # Top-level entry points (README.md). The build itself is CMake's; this file
-# names the jobs: build, test, benchmark, and the paper's figures and claims.
+# names the jobs: build, test, the quick preset, the benchmark.
 BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release

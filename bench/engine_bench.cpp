@@ -1,9 +1,10 @@
 // engine_bench: wall seconds per drive cycle of the engine on the paper's scenes.
 //
-// Each scene is warmed up past the first cycles' transient (the layer starts as
-// a loose lattice and needs a few cycles to land and start bouncing as a body);
-// the warmed-up state is cached as a checkpoint in the build folder, so a rerun
-// measures at once. Then it runs --cycles cycles and prints a table. Speeds on a
+// Each scene first runs --warmup cycles from its initial condition (the layer
+// starts as a loose lattice and needs a few cycles to land and bounce as a
+// body; at scene (b) the contacts per cycle are steady from cycle 6 on), so the
+// timed cycles come after that transient. The warmed-up state is cached as a
+// checkpoint in the build folder, keyed by scene and commit, so a rerun measures at once. Then it runs --cycles cycles and prints a table. Speeds on a
 // shared machine are noisy: compare them as ratios within one run.
 //
 //   engine_bench [--scene FILE ...] [--warmup N] [--cycles N] [--cache DIR]
@@ -37,8 +38,8 @@ double peak_memory_mib() {
 }
 
 Simulation warmed_up(const Scene& scene, int warmup, const std::string& cache) {
-  const std::string path = cache + "/" + std::to_string(std::hash<std::string>{}(to_toml(scene))) + "-warm" +
-                           std::to_string(warmup) + ".h5";
+  const std::string path = cache + "/" + std::to_string(std::hash<std::string>{}(to_toml(scene) + build_commit())) +
+                           "-warm" + std::to_string(warmup) + ".h5";
   if (std::filesystem::exists(path)) {
     try {
       return std::move(load_checkpoint(path, scene).simulation);
@@ -62,10 +63,7 @@ Measurement measure(const std::string& file, int warmup, double cycles, const st
   const auto start = std::chrono::steady_clock::now();
   sim.run_until(t0 + cycles * scene.period());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EventCounts c = sim.counts();
-  c.pair -= before.pair, c.side_wall -= before.side_wall, c.lid -= before.lid, c.plate -= before.plate;
-  c.cell_cross -= before.cell_cross, c.recheck -= before.recheck, c.stale -= before.stale;
-  return {std::filesystem::path(file).stem().string(), scene.particles, cycles, wall, c};
+  return {std::filesystem::path(file).stem().string(), scene.particles, cycles, wall, sim.counts() - before};
 }
 
 }  // namespace
@@ -73,7 +71,7 @@ Measurement measure(const std::string& file, int warmup, double cycles, const st
 int main(int argc, char** argv) {
   CLI::App app{"engine_bench: seconds per drive cycle on the paper's scenes"};
   std::vector<std::string> scenes{std::string(GRANULAR_SOURCE_DIR) + "/configs/scene_b.toml"};
-  int warmup = 3;
+  int warmup = 5;
   double cycles = 3;
   std::string cache = "bench_cache";
   app.add_option("--scene", scenes, "scene files to time; the last one gives the closing lines");
@@ -95,7 +93,7 @@ int main(int argc, char** argv) {
     std::printf("%-10s %7lld %8.3f %12.4g %10.4g %10.4g %10.4g %12.4g %10.1f %9.1f\n", last.name.c_str(),
                 static_cast<long long>(last.particles), w / last.cycles, c.physical() / w, c.pair / w,
                 (c.side_wall + c.lid) / w, c.plate / w, c.bookkeeping() / w,
-                (2.0 * c.pair + c.side_wall + c.lid + c.plate) / (last.cycles * last.particles),
+                c.contacts_per_particle(last.particles) / last.cycles,
                 1e9 * w / c.physical());
   }
   std::printf("bookkeeping: cell crossings %llu, rechecks %llu, stale pair events %llu (last scene)\n",

@@ -41,7 +41,7 @@ int run(const std::string& path, const std::string& out, bool resume, bool quiet
               static_cast<unsigned long long>(c.stale));
   if (cycles > 0)
     std::printf("collisions per particle per cycle: %.2f\n",
-                (2.0 * c.pair + c.side_wall + c.lid + c.plate) / (cycles * scene.particles));
+                c.contacts_per_particle(scene.particles) / cycles);
   std::printf("deepest overlap at a contact: %.3e D, in the final state: %.3e D; rebound-floor kicks: %llu; "
               "TC elastic: %llu\n",
               r.diagnostics.deepest_overlap, r.final_overlap, static_cast<unsigned long long>(r.diagnostics.floor_kicks),

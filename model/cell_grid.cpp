@@ -62,6 +62,10 @@ bool CellGrid::wraps(std::int32_t cell, Direction d) const {
 }
 
 std::int32_t CellGrid::neighbour(std::int32_t cell, Direction d) const {
+  if (!periodic_) {  // crossings never leave the box, so no wrapping
+    const std::int32_t strides[] = {-1, 1, -nx_, nx_, -nx_ * ny_, nx_ * ny_};
+    return cell + strides[d];
+  }
   const auto [cx, cy, cz] = coords(cell);
   const auto step = [](std::int32_t i, std::int32_t delta, std::int32_t n) {
     const std::int32_t j = i + delta;
@@ -114,6 +118,12 @@ CellGrid::Crossing CellGrid::next_crossing(std::int32_t cell, const Vec3& r, con
     else consider(root - v.z() > 0.0 ? 2.0 * drop / (root - v.z()) : 0.0, z_down);
   }
   return best;
+}
+
+void CellGrid::clear() {
+  std::fill(head_.begin(), head_.end(), -1);
+  std::fill(next_.begin(), next_.end(), -1);
+  std::fill(prev_.begin(), prev_.end(), -1);
 }
 
 void CellGrid::insert(std::int32_t p, std::int32_t cell) {

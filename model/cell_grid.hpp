@@ -54,6 +54,7 @@ class CellGrid {
                                        double g = 1.0) const;
 
   void insert(std::int32_t particle, std::int32_t cell);
+  void clear();  // empties every cell, keeping the geometry
   void remove(std::int32_t particle, std::int32_t cell);
   [[nodiscard]] std::int32_t first(std::int32_t cell) const { return head_[cell]; }
   [[nodiscard]] std::int32_t next(std::int32_t particle) const { return next_[particle]; }

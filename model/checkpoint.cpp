@@ -12,6 +12,18 @@ namespace {
 
 constexpr std::int64_t format_version = 1;
 
+// What must match for a resume: the whole scene but how long to run and how
+// often to checkpoint, so that a finished run can be extended.
+std::string resume_key(Scene scene) {
+  scene.cycles = 1;
+  scene.checkpoint_every = 0;
+  return to_toml(scene);
+}
+
+void require(bool ok, const std::string& path, const std::string& what) {
+  if (!ok) throw std::runtime_error("checkpoint '" + path + "': " + what);
+}
+
 std::vector<double> flatten(const Particles& ps, Vec3 Particle::*field) {
   std::vector<double> out;
   out.reserve(3 * ps.size());
@@ -26,13 +38,6 @@ std::vector<T> column(const std::vector<CycleRecord>& rows, F f) {
   out.reserve(rows.size());
   for (const CycleRecord& r : rows) out.push_back(f(r));
   return out;
-}
-
-// The event counters in a fixed order, for both directions.
-constexpr const char* count_names[] = {"pair", "side_wall", "lid", "plate", "cell_cross", "recheck", "stale"};
-std::uint64_t* count_fields(EventCounts& c, int k) {
-  std::uint64_t* fields[] = {&c.pair, &c.side_wall, &c.lid, &c.plate, &c.cell_cross, &c.recheck, &c.stale};
-  return fields[k];
 }
 
 }  // namespace
@@ -84,8 +89,8 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     f.write_dataset<std::int32_t>("/events/partner", ep, {n});
     f.write_dataset<std::uint64_t>("/events/partner_contacts", ec, {n});
 
-    EventCounts counts = sim.counts();
-    for (int k = 0; k < 7; ++k) f.set_attribute("/", std::string("count_") + count_names[k], *count_fields(counts, k));
+    for (const auto& field : EventCounts::fields)
+      f.set_attribute("/", std::string("count_") + field.name, sim.counts().*field.member);
     f.set_attribute("/", "deepest_overlap", sim.diagnostics().deepest_overlap);
     f.set_attribute("/", "pair_virial", sim.diagnostics().pair_virial);
     f.set_attribute("/", "floor_kicks", sim.diagnostics().floor_kicks);
@@ -96,22 +101,18 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     f.write_dataset<std::int64_t>("/cycles/cycle", column<std::int64_t>(rows, [](auto& r) { return r.cycle; }), {m});
     f.write_dataset<double>("/cycles/time", column<double>(rows, [](auto& r) { return r.time; }), {m});
     f.write_dataset<double>("/cycles/wall_seconds", column<double>(rows, [](auto& r) { return r.wall_seconds; }), {m});
-    for (int k = 0; k < 7; ++k)
-      f.write_dataset<std::uint64_t>(std::string("/cycles/") + count_names[k], column<std::uint64_t>(rows, [k](auto& r) {
-                                       EventCounts c = r.counts;
-                                       return *count_fields(c, k);
-                                     }),
-                                     {m});
+    for (const auto& field : EventCounts::fields)
+      f.write_dataset<std::uint64_t>(std::string("/cycles/") + field.name,
+                                     column<std::uint64_t>(rows, [&](auto& r) { return r.counts.*field.member; }), {m});
     f.close();
   });
 }
 
 Restored load_checkpoint(const std::string& path, const Scene& scene) {
   const H5File f = H5File::open_read(path);
-  if (f.read_attribute<std::int64_t>("/", "format_version") != format_version)
-    throw std::runtime_error("checkpoint '" + path + "' has an unknown format version");
-  if (f.read_attribute<std::string>("/", "scene") != to_toml(scene))
-    throw std::runtime_error("checkpoint '" + path + "' was written for another scene; refusing to resume");
+  require(f.read_attribute<std::int64_t>("/", "format_version") == format_version, path, "unknown format version");
+  require(resume_key(parse_scene(f.read_attribute<std::string>("/", "scene"), path)) == resume_key(scene), path,
+          "written for another scene (only run.cycles and run.checkpoint_every may change); refusing to resume");
 
   const auto pos = f.read_dataset<double>("/particles/position").values;
   const auto vel = f.read_dataset<double>("/particles/velocity").values;
@@ -125,8 +126,11 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
   const auto cell = f.read_dataset<std::int32_t>("/particles/cell").values;
   const auto id = f.read_dataset<std::int32_t>("/particles/id").values;
   const std::size_t n = time.size();
-  if (static_cast<std::int64_t>(n) != scene.particles)
-    throw std::runtime_error("checkpoint '" + path + "' holds a different number of spheres");
+  require(static_cast<std::int64_t>(n) == scene.particles, path, "holds a different number of spheres");
+  for (const std::size_t size : {pos.size(), vel.size(), spin.size()}) require(size == 3 * n, path, "a vector dataset has the wrong shape");
+  for (const std::size_t size : {radius.size(), inv_mass.size(), inv_inertia.size(), last.size(), contacts.size(),
+                                 cell.size(), id.size()})
+    require(size == n, path, "a sphere dataset has the wrong length");
 
   Particles ps(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -147,12 +151,19 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
   const auto ek = f.read_dataset<std::uint8_t>("/events/kind").values;
   const auto ep = f.read_dataset<std::int32_t>("/events/partner").values;
   const auto ec = f.read_dataset<std::uint64_t>("/events/partner_contacts").values;
+  for (const std::size_t size : {et.size(), ek.size(), ep.size(), ec.size()})
+    require(size == n, path, "an event dataset has the wrong length");
   std::vector<Event> events(n);
-  for (std::size_t i = 0; i < n; ++i) events[i] = {et[i], static_cast<EventKind>(ek[i]), ep[i], ec[i]};
+  for (std::size_t i = 0; i < n; ++i) {
+    require(ek[i] <= static_cast<std::uint8_t>(EventKind::recheck), path, "an event has an unknown kind");
+    require(ek[i] != static_cast<std::uint8_t>(EventKind::pair) || (ep[i] >= 0 && static_cast<std::size_t>(ep[i]) < n),
+            path, "a pair event names a sphere that does not exist");
+    events[i] = {et[i], static_cast<EventKind>(ek[i]), ep[i], ec[i]};
+  }
 
   EventCounts counts;
-  for (int k = 0; k < 7; ++k)
-    *count_fields(counts, k) = f.read_attribute<std::uint64_t>("/", std::string("count_") + count_names[k]);
+  for (const auto& field : EventCounts::fields)
+    counts.*field.member = f.read_attribute<std::uint64_t>("/", std::string("count_") + field.name);
   Diagnostics diag;
   diag.deepest_overlap = f.read_attribute<double>("/", "deepest_overlap");
   diag.pair_virial = f.read_attribute<double>("/", "pair_virial");
@@ -166,10 +177,11 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
   const auto ct = f.read_dataset<double>("/cycles/time").values;
   const auto cw = f.read_dataset<double>("/cycles/wall_seconds").values;
   std::vector<std::vector<std::uint64_t>> cc;
-  for (int k = 0; k < 7; ++k) cc.push_back(f.read_dataset<std::uint64_t>(std::string("/cycles/") + count_names[k]).values);
+  for (const auto& field : EventCounts::fields)
+    cc.push_back(f.read_dataset<std::uint64_t>(std::string("/cycles/") + field.name).values);
   for (std::size_t r = 0; r < cyc.size(); ++r) {
     CycleRecord row{cyc[r], ct[r], cw[r], {}};
-    for (int k = 0; k < 7; ++k) *count_fields(row.counts, k) = cc[k][r];
+    for (std::size_t k = 0; k < cc.size(); ++k) row.counts.*EventCounts::fields[k].member = cc[k][r];
     record.cycles.push_back(row);
   }
 

@@ -15,12 +15,19 @@ void set_mass(Particle& p, double d, MassLaw law) {
 
 Particles make_initial_layer(const Scene& scene) {
   scene.validate();
+  if (scene.container != Container::vibrated_box)
+    throw SceneError("scene key 'container.kind': the initial layer is for a vibrated_box; a periodic_gas is set up "
+                     "by its caller");
   Random random(scene.seed);
-  const double d_max = 1.0 + scene.diameter_spread;
-  const double a = d_max * (1.0 + scene.initial_gap);
-  const auto columns = static_cast<std::int64_t>(std::floor(scene.box / a));
+  const double d_max = scene.largest_diameter();
+  const double a = scene.lattice_spacing();
+  const std::int64_t columns = scene.lattice_columns();
   if (columns < 1)
     throw SceneError("scene key 'layer.box' is too small for one lattice column of the initial layer");
+  const std::int64_t layers = (scene.particles + columns * columns - 1) / (columns * columns);
+  if (scene.lid_height && scene.drive().amplitude + layers * a > *scene.lid_height)
+    throw SceneError("scene key 'container.lid_height' is below the top of the initial lattice (" +
+                     std::to_string(scene.drive().amplitude + layers * a) + " D)");
   const double w = scene.box / static_cast<double>(columns);
   const double jitter_xy = 0.5 * (w - d_max);
   const double jitter_z = 0.5 * (a - d_max);

@@ -19,8 +19,9 @@
 //   (Q_m falls with the angular width of a peak, ~0.6 / |m| rad);
 //   disordered rings (12 to 48 plane waves of random direction and phase, 600
 //   fields): each Q_m has median 0.2 - 0.3, 95th percentile <= 0.60, maximum 0.66
-//   (Q2), 0.79 (Q4), 0.78 (Q6). Each threshold sits between the two populations:
-//   Q2 >= 0.75 is also a rectangle whose weaker direction has amplitude < 0.38 of
+//   (Q2), 0.79 (Q4), 0.78 (Q6). Each threshold sits between the ideal patterns
+//   and the 95th percentile of the disordered ones (a few per cent of disordered
+//   fields still pass one by chance); Q2 >= 0.75 is also a rectangle whose weaker direction has amplitude < 0.38 of
 //   the stronger (Q2 = (1 - r^2) / (1 + r^2)).
 //   They are fixed from these synthetic cases and must not be tuned to simulation runs.
 //

@@ -70,16 +70,17 @@ std::string cycles_csv(const RunRecord& record, double period) {
   out.precision(10);
   out << "# one row per drive cycle; time in sqrt(D/g), counts are events in that cycle\n"
       << "# drive period T = " << period << "\n"
-      << "cycle,time,wall_s,pair,side_wall,lid,plate,cell_cross,recheck,stale\n";
+      << "cycle,time,wall_s";
+  for (const auto& field : EventCounts::fields) out << ',' << field.name;
+  out << '\n';
   EventCounts before;
   double wall_before = 0.0;
   for (const CycleRecord& r : record.cycles) {
-    const EventCounts& c = r.counts;
-    out << r.cycle << ',' << r.time << ',' << r.wall_seconds - wall_before << ',' << c.pair - before.pair << ','
-        << c.side_wall - before.side_wall << ',' << c.lid - before.lid << ',' << c.plate - before.plate << ','
-        << c.cell_cross - before.cell_cross << ',' << c.recheck - before.recheck << ',' << c.stale - before.stale
-        << '\n';
-    before = c;
+    const EventCounts in_cycle = r.counts - before;
+    out << r.cycle << ',' << r.time << ',' << r.wall_seconds - wall_before;
+    for (const auto& field : EventCounts::fields) out << ',' << in_cycle.*field.member;
+    out << '\n';
+    before = r.counts;
     wall_before = r.wall_seconds;
   }
   return out.str();
@@ -87,8 +88,6 @@ std::string cycles_csv(const RunRecord& record, double period) {
 
 RunResult run_scene(const Scene& scene, const RunOptions& options, const Observer& observe) {
   std::filesystem::create_directories(options.folder);
-  write_text_atomically(options.folder + "/scene.toml", to_toml(scene));
-
   const std::string cp = checkpoint_path(options.folder);
   std::optional<Simulation> sim;
   RunRecord record;
@@ -99,6 +98,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, const Observe
   } else {
     sim.emplace(scene, make_initial_layer(scene));
   }
+  // Only now, after a resume was accepted: the folder's files describe one run.
+  write_text_atomically(options.folder + "/scene.toml", to_toml(scene));
 
   const double period = scene.period();
   const std::int64_t per_cycle = scene.samples_per_cycle;

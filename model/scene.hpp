@@ -57,8 +57,8 @@ struct Scene {
 
   // [run]
   std::int64_t cycles = 10;
-  int samples_per_cycle = 32;
-  int checkpoint_every = 50;  // cycles; 0 = only at the end
+  std::int64_t samples_per_cycle = 32;
+  std::int64_t checkpoint_every = 50;  // cycles; 0 = only at the end
 
   Scene() { contact.min_rebound_speed = 1e-4; }
 
@@ -71,6 +71,19 @@ struct Scene {
   [[nodiscard]] double frequency() const { return f_star * std::sqrt(gravity / depth()); }
   [[nodiscard]] PlateDrive drive() const { return PlateDrive::from_gamma_frequency(gamma, frequency()); }
   [[nodiscard]] double period() const { return 1.0 / frequency(); }
+
+  // The largest diameter, and the spacing and columns of the initial lattice.
+  [[nodiscard]] double largest_diameter() const { return 1.0 + diameter_spread; }
+  [[nodiscard]] double lattice_spacing() const { return largest_diameter() * (1.0 + initial_gap); }
+  [[nodiscard]] std::int64_t lattice_columns() const;
+
+  // The neighbour grid's vertical extent (D), a function of the scene alone so
+  // that it never changes during a run: from below the plate's lowest point to
+  // above both the initial lattice and the top of a layer thrown by the plate
+  // (anything higher lives in the grid's open top layer).
+  [[nodiscard]] double grid_floor() const { return -drive().amplitude - largest_diameter(); }
+  [[nodiscard]] double grid_ceiling() const;
+  static constexpr double max_grid_cells = 1e8;
 
   // P for a depth N at this box: the inverse of depth(), rounded.
   [[nodiscard]] static std::int64_t particles_for_depth(double depth, double box);

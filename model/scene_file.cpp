@@ -149,12 +149,8 @@ Scene parse_scene(std::string_view text, std::string_view source) {
   s.initial_gap = in.number("initial", "gap", s.initial_gap);
 
   s.cycles = in.integer("run", "cycles", s.cycles, true);
-  const auto samples = in.integer("run", "samples_per_cycle", s.samples_per_cycle);
-  const auto every = in.integer("run", "checkpoint_every", s.checkpoint_every);
-  if (samples < 1 || samples > 1024) in.fail("run.samples_per_cycle", "is out of range: allowed [1, 1024]");
-  if (every < 0 || every > 10000000) in.fail("run.checkpoint_every", "is out of range: allowed [0, 10000000]");
-  s.samples_per_cycle = static_cast<int>(samples);
-  s.checkpoint_every = static_cast<int>(every);
+  s.samples_per_cycle = in.integer("run", "samples_per_cycle", s.samples_per_cycle);
+  s.checkpoint_every = in.integer("run", "checkpoint_every", s.checkpoint_every);
 
   try {
     s.validate();

@@ -57,28 +57,24 @@ Simulation::Simulation(const Scene& scene, Particles particles, std::vector<Even
   scene_.validate();
   if (events_.size() != particles_.size()) throw std::runtime_error("restore: one pending event per sphere expected");
   build_grid();
-  for (std::size_t i = 0; i < particles_.size(); ++i) grid_.insert(static_cast<std::int32_t>(i), particles_[i].cell);
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (particles_[i].cell < 0 || static_cast<std::size_t>(particles_[i].cell) >= grid_.cells())
+      throw std::runtime_error("restore: a sphere's cell is outside the scene's grid");
+    grid_.insert(static_cast<std::int32_t>(i), particles_[i].cell);
+  }
   tree_.resize(particles_.size());
   for (std::size_t i = 0; i < particles_.size(); ++i) tree_.set(i, events_[i].time);
 }
 
 void Simulation::build_grid() {
-  largest_radius_ = 0.0;
-  double highest = 0.0;
-  for (const Particle& p : particles_) {
-    largest_radius_ = std::max(largest_radius_, p.radius);
-    highest = std::max(highest, p.position.z());
-  }
-  const double depth = scene_.depth();
-  // Layers cover from below the plate's lowest point to well above a layer thrown
-  // by the plate; anything higher lives in the open top layer.
-  if (scene_.container == Container::periodic_gas) {
-    grid_ = CellGrid::periodic_cube(scene_.box, 2.0 * largest_radius_, particles_.size());
-    return;
-  }
-  const double floor = -drive_.amplitude - 2.0 * largest_radius_;
-  const double ceiling = std::max(highest + 2.0, drive_.amplitude + 3.0 * depth + 10.0);
-  grid_ = CellGrid(scene_.box, 2.0 * largest_radius_, floor, ceiling, particles_.size());
+  largest_radius_ = 0.5 * scene_.largest_diameter();
+  for (const Particle& p : particles_)
+    if (!(p.radius <= largest_radius_ * (1.0 + 1e-12) && p.radius > 0.0))
+      throw std::invalid_argument("simulation: a sphere's diameter exceeds 1 + layer.diameter_spread");
+  grid_ = scene_.container == Container::periodic_gas
+              ? CellGrid::periodic_cube(scene_.box, 2.0 * largest_radius_, particles_.size())
+              : CellGrid(scene_.box, 2.0 * largest_radius_, scene_.grid_floor(), scene_.grid_ceiling(),
+                         particles_.size());
 }
 
 Vec3 Simulation::separation(const Vec3& a, const Vec3& b) const {
@@ -151,6 +147,12 @@ void Simulation::predict(std::size_t i) {
 }
 
 void Simulation::record(const ContactOutcome& outcome, bool elastic, double overlap) {
+  if (!outcome.impulse.allFinite()) {  // coincident centres, or a state already broken
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "event loop: a contact at t = " << now_ << " gave a non-finite impulse (overlap " << overlap << ")";
+    throw std::runtime_error(msg.str());
+  }
   if (outcome.floored) ++diagnostics_.floor_kicks;
   if (elastic) ++diagnostics_.tc_elastic;
   diagnostics_.deepest_overlap = std::max(diagnostics_.deepest_overlap, overlap);
@@ -226,7 +228,7 @@ void Simulation::reorder_by_cell() {
   }
   particles_ = std::move(particles);
   events_ = std::move(events);
-  build_grid();
+  grid_.clear();
   for (std::size_t k = n; k-- > 0;) grid_.insert(static_cast<std::int32_t>(k), particles_[k].cell);
   for (std::size_t k = 0; k < n; ++k) tree_.set(k, events_[k].time);
 }
@@ -289,8 +291,9 @@ void Simulation::step() {
       ++counts_.recheck;
       predict(i);
       break;
-    case EventKind::none:
-      throw std::logic_error("event loop: no sphere has a pending event");
+    default:
+      throw std::logic_error("event loop: sphere " + std::to_string(i) + " has no valid pending event (" +
+                             std::string(to_string(event.kind)) + ")");
   }
 }
 

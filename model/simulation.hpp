@@ -30,6 +30,27 @@ struct EventCounts {
   [[nodiscard]] std::uint64_t physical() const { return pair + side_wall + lid + plate; }
   [[nodiscard]] std::uint64_t bookkeeping() const { return cell_cross + recheck + stale; }
   [[nodiscard]] std::uint64_t all() const { return physical() + bookkeeping(); }
+  // Contacts per sphere: a pair contact counts for both of its spheres.
+  [[nodiscard]] double contacts_per_particle(std::int64_t particles) const {
+    return (2.0 * static_cast<double>(pair) + static_cast<double>(side_wall + lid + plate)) /
+           static_cast<double>(particles);
+  }
+
+  // Every counter with its name, in the order of every table that lists them.
+  struct Field {
+    const char* name;
+    std::uint64_t EventCounts::*member;
+  };
+  static constexpr Field fields[] = {{"pair", &EventCounts::pair},           {"side_wall", &EventCounts::side_wall},
+                                     {"lid", &EventCounts::lid},             {"plate", &EventCounts::plate},
+                                     {"cell_cross", &EventCounts::cell_cross}, {"recheck", &EventCounts::recheck},
+                                     {"stale", &EventCounts::stale}};
+
+  [[nodiscard]] EventCounts operator-(const EventCounts& earlier) const {
+    EventCounts d;
+    for (const Field& f : fields) d.*f.member = this->*f.member - earlier.*f.member;
+    return d;
+  }
 };
 
 // What the regularisations did, and how deep any overlap was found at a contact.

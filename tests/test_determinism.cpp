@@ -133,6 +133,42 @@ TEST(Determinism, MidCycleStopAndResumeEqualsStraightRun) {
   expect_same_checkpoint_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
 }
 
+// Regression: the grid's height was once taken from the spheres' heights, so it
+// changed at each renumbering and on restore when the layer was thrown high
+// (low f*), and a resumed run diverged. At f* = 0.1, Gamma = 3 the plate
+// amplitude is about 20 D.
+TEST(Determinism, ResumeIsExactWhenTheLayerIsThrownFarAboveTheGrid) {
+  TempFolder tmp;
+  Scene s = testing::small_scene(300, 10.0, 3.0, 0.1);
+  s.cycles = 4;
+  s.samples_per_cycle = 8;
+  s.checkpoint_every = 0;
+  Simulation probe(s, make_initial_layer(s));
+  const std::size_t cells = probe.grid().cells();
+  probe.run_until(2 * s.period());
+  EXPECT_EQ(probe.grid().cells(), cells);
+  const RunResult straight = run_scene(s, {tmp.str("straight"), false, false});
+  const std::string folder = tmp.str("stopped");
+  run_scene(s, {folder, false, false}, [](const Simulation&, std::int64_t sample, double) {
+    if (sample == 13) request_stop();
+  });
+  clear_stop();
+  const RunResult rest = run_scene(s, {folder, true, false});
+  ASSERT_EQ(rest.status, RunStatus::finished);
+  EXPECT_EQ(rest.counts.all(), straight.counts.all());
+  expect_same_checkpoint_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+}
+
+TEST(Determinism, AFinishedRunCanBeExtendedByRaisingItsCycles) {
+  TempFolder tmp;
+  Scene s = determinism_scene(2);
+  s.particles = 200;
+  run_scene(s, {tmp.str("run"), false, false});
+  s.cycles = 3;
+  const RunResult more = run_scene(s, {tmp.str("run"), true, false});
+  EXPECT_EQ(more.record.cycles.size(), 3u);
+}
+
 TEST(Determinism, ResumeUnderAnotherSceneIsRefused) {
   TempFolder tmp;
   Scene s = determinism_scene(1);
