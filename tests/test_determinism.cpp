@@ -96,41 +96,34 @@ TEST(Determinism, SamplingDoesNotChangeTheRun) {
   EXPECT_TRUE(same_bits(coarse.particles(), fine.particles()));
 }
 
-TEST(Determinism, TwentyCyclesStraightEqualTenCheckpointResumeTen) {
+// Runs `scene` straight, and again stopped (as by SIGINT) at sample `stop_at`
+// and resumed from its checkpoint; both must end in the same bits.
+void expect_stop_and_resume_equal_straight(const Scene& scene, std::int64_t stop_at) {
   TempFolder tmp;
-  Scene s = determinism_scene(20);
-  s.checkpoint_every = 10;
-  const RunResult straight = run_scene(s, {tmp.str("straight"), false, false});
+  const RunResult straight = run_scene(scene, {tmp.str("straight"), false, false});
   ASSERT_EQ(straight.status, RunStatus::finished);
-  // The same scene stopped right after cycle 10 (its checkpoint), then resumed.
-  const std::string folder = tmp.str("resumed");
-  const RunResult part = run_scene(s, {folder, false, false}, [&](const Simulation&, std::int64_t sample, double) {
-    if (sample == 10 * s.samples_per_cycle) request_stop();
+  const std::string folder = tmp.str("stopped");
+  const RunResult part = run_scene(scene, {folder, false, false}, [&](const Simulation&, std::int64_t sample, double) {
+    if (sample == stop_at) request_stop();
   });
   clear_stop();
   ASSERT_EQ(part.status, RunStatus::interrupted);
-  EXPECT_EQ(part.record.cycles.size(), 10u);
-  const RunResult rest = run_scene(s, {folder, true, false});
+  EXPECT_EQ(static_cast<std::int64_t>(part.record.cycles.size()), stop_at / scene.samples_per_cycle);
+  const RunResult rest = run_scene(scene, {folder, true, false});
   ASSERT_EQ(rest.status, RunStatus::finished);
-  EXPECT_EQ(rest.record.cycles.size(), 20u);
+  EXPECT_EQ(static_cast<std::int64_t>(rest.record.cycles.size()), scene.cycles);
   EXPECT_EQ(rest.counts.all(), straight.counts.all());
   expect_same_checkpoint_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
 }
 
+TEST(Determinism, TwentyCyclesStraightEqualTenCheckpointResumeTen) {
+  Scene s = determinism_scene(20);
+  s.checkpoint_every = 10;
+  expect_stop_and_resume_equal_straight(s, 10 * s.samples_per_cycle);
+}
+
 TEST(Determinism, MidCycleStopAndResumeEqualsStraightRun) {
-  TempFolder tmp;
-  const Scene s = determinism_scene(4);
-  const RunResult straight = run_scene(s, {tmp.str("straight"), false, false});
-  const std::string folder = tmp.str("stopped");
-  const RunResult part = run_scene(s, {folder, false, false}, [](const Simulation&, std::int64_t sample, double) {
-    if (sample == 13) request_stop();  // 1 5/8 cycles in
-  });
-  clear_stop();
-  ASSERT_EQ(part.status, RunStatus::interrupted);
-  const RunResult rest = run_scene(s, {folder, true, false});
-  ASSERT_EQ(rest.status, RunStatus::finished);
-  EXPECT_EQ(rest.counts.all(), straight.counts.all());
-  expect_same_checkpoint_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+  expect_stop_and_resume_equal_straight(determinism_scene(4), 13);  // 1 5/8 cycles in
 }
 
 // Regression: the grid's height was once taken from the spheres' heights, so it
@@ -138,7 +131,6 @@ TEST(Determinism, MidCycleStopAndResumeEqualsStraightRun) {
 // (low f*), and a resumed run diverged. At f* = 0.1, Gamma = 3 the plate
 // amplitude is about 20 D.
 TEST(Determinism, ResumeIsExactWhenTheLayerIsThrownFarAboveTheGrid) {
-  TempFolder tmp;
   Scene s = testing::small_scene(300, 10.0, 3.0, 0.1);
   s.cycles = 4;
   s.samples_per_cycle = 8;
@@ -147,16 +139,7 @@ TEST(Determinism, ResumeIsExactWhenTheLayerIsThrownFarAboveTheGrid) {
   const std::size_t cells = probe.grid().cells();
   probe.run_until(2 * s.period());
   EXPECT_EQ(probe.grid().cells(), cells);
-  const RunResult straight = run_scene(s, {tmp.str("straight"), false, false});
-  const std::string folder = tmp.str("stopped");
-  run_scene(s, {folder, false, false}, [](const Simulation&, std::int64_t sample, double) {
-    if (sample == 13) request_stop();
-  });
-  clear_stop();
-  const RunResult rest = run_scene(s, {folder, true, false});
-  ASSERT_EQ(rest.status, RunStatus::finished);
-  EXPECT_EQ(rest.counts.all(), straight.counts.all());
-  expect_same_checkpoint_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+  expect_stop_and_resume_equal_straight(s, 13);
 }
 
 TEST(Determinism, AFinishedRunCanBeExtendedByRaisingItsCycles) {
