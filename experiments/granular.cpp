@@ -2,10 +2,13 @@
 //
 //   granular run SCENE.toml [--out DIR] [--resume] [--quiet]
 //   granular check SCENE.toml     validate and print the derived parameters
+//   granular summary DIR [--from N]
+//                                 a run's means per cycle from cycle N on, from its checkpoint
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 
+#include "model/hdf5_file.hpp"
 #include "model/provenance.hpp"
 #include "model/run.hpp"
 #include "model/scene_file.hpp"
@@ -50,6 +53,40 @@ int run(const std::string& path, const std::string& out, bool resume, bool quiet
   return r.status == RunStatus::finished ? 0 : 130;
 }
 
+// Means per cycle over cycles from..last of a run folder, read from its
+// checkpoint's cycle log, and the run's overlap and regularisation counters.
+int summary(const std::string& folder, std::int64_t from) {
+  const H5File f = H5File::open_read(checkpoint_path(folder));
+  const Scene scene = parse_scene(f.read_attribute<std::string>("/", "scene"), folder);
+  const auto cycle = f.read_dataset<std::int64_t>("/cycles/cycle").values;
+  const auto wall = f.read_dataset<double>("/cycles/wall_seconds").values;
+  if (cycle.empty() || cycle.back() <= from) throw std::runtime_error("summary: no cycles after --from");
+  const std::size_t first = static_cast<std::size_t>(std::max<std::int64_t>(from, 1) - 1);
+  const std::size_t last = cycle.size() - 1;
+  const double cycles = static_cast<double>(last - first);
+  EventCounts mean;  // over the cycles first+1 .. last, as the difference of cumulative counts
+  std::printf("run %s: P = %lld, Gamma = %g, f* = %g; %lld cycles, %.0f s wall in all\n", folder.c_str(),
+              static_cast<long long>(scene.particles), scene.gamma, scene.f_star, static_cast<long long>(cycle.back()),
+              wall.back());
+  std::printf("per cycle over cycles %lld..%lld:", static_cast<long long>(cycle[first] + 1),
+              static_cast<long long>(cycle[last]));
+  for (const auto& field : EventCounts::fields) {
+    const auto counts = f.read_dataset<std::uint64_t>(std::string("/cycles/") + field.name).values;
+    mean.*field.member = counts[last] - counts[first];
+    std::printf(" %s %.0f", field.name, static_cast<double>(mean.*field.member) / cycles);
+  }
+  std::printf("\ncontacts per particle per cycle %.2f; wall %.2f s per cycle\n",
+              mean.contacts_per_particle(scene.particles) / cycles, (wall[last] - wall[first]) / cycles);
+  std::printf("deepest overlap at a contact %.3e D; rebound-floor kicks %llu; TC elastic %llu (whole run)\n",
+              f.read_attribute<double>("/", "deepest_overlap"),
+              static_cast<unsigned long long>(f.read_attribute<std::uint64_t>("/", "floor_kicks")),
+              static_cast<unsigned long long>(f.read_attribute<std::uint64_t>("/", "tc_elastic")));
+  if (f.has_attribute("/", "commit"))
+    std::printf("latest session: commit %s on %s\n", f.read_attribute<std::string>("/", "commit").c_str(),
+                f.read_attribute<std::string>("/", "machine").c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -64,8 +101,13 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", quiet, "no progress line and no parameter summary");
   auto* check_cmd = app.add_subcommand("check", "validate a scene file and print its derived parameters");
   check_cmd->add_option("scene", path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  std::int64_t from = 0;
+  auto* summary_cmd = app.add_subcommand("summary", "a run's means per cycle, from its checkpoint");
+  summary_cmd->add_option("folder", out, "run folder")->required()->check(CLI::ExistingDirectory);
+  summary_cmd->add_option("--from", from, "skip the cycles up to this one (the transient)")->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   try {
+    if (*summary_cmd) return summary(out, from);
     if (*check_cmd) {
       print_derived(load_scene(path));
       return 0;

@@ -4,6 +4,7 @@
 
 #include "model/atomic_file.hpp"
 #include "model/hdf5_file.hpp"
+#include "model/provenance.hpp"
 #include "model/scene_file.hpp"
 
 namespace granular {
@@ -51,6 +52,8 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     f.set_attribute("/", "scene", to_toml(sim.scene()));
     f.set_attribute("/", "time", sim.time());
     f.set_attribute("/", "next_reorder", sim.next_reorder());
+    f.set_attribute("/", "commit", build_commit());  // provenance of the latest session
+    f.set_attribute("/", "machine", machine_class());
     f.set_attribute("/", "wall_seconds", record.wall_seconds);
     f.set_attribute("/", "next_sample", record.next_sample);
 
