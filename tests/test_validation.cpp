@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "reference/bouncing_ball.hpp"
 #include "reference/hard_sphere_theory.hpp"
@@ -34,6 +35,9 @@ TEST(Validation, ElasticHardSpheresConserveEnergyOverAMillionCollisions) {
   Simulation sim(gas.scene, gas.particles);
   const double before = kinetic_energy(sim);
   run_pair_collisions(sim, 1'000'000);
+  std::ostringstream change;
+  change << std::scientific << kinetic_energy(sim) / before - 1.0;
+  ::testing::Test::RecordProperty("relative_energy_change", change.str());
   EXPECT_NEAR(kinetic_energy(sim) / before, 1.0, 1e-10);
   testing::expect_sound(sim);
 }
@@ -92,6 +96,9 @@ TEST(Validation, HomogeneousCoolingFollowsHaffsLaw) {
     collisions_ratio += 2.0 * (sim.counts().pair - c0) / 1000.0 /
                         reference::haff_collisions_per_particle(2 * tau, e, n, T0);
   }
+  ::testing::Test::RecordProperty("T_over_haff_at_tau", std::to_string(ratio_tau / seeds));
+  ::testing::Test::RecordProperty("T_over_haff_at_2tau", std::to_string(ratio_2tau / seeds));
+  ::testing::Test::RecordProperty("collisions_over_enskog", std::to_string(collisions_ratio / seeds));
   EXPECT_NEAR(ratio_tau / seeds, 1.0, 0.03);
   EXPECT_NEAR(ratio_2tau / seeds, 1.0, 0.03);
   EXPECT_NEAR(collisions_ratio / seeds, 1.0, 0.03);  // the Enskog rate, integrated
