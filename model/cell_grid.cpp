@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "model/flight.hpp"
+
 namespace granular {
 
 CellGrid::CellGrid(double box, double min_side, double z_floor, double z_ceiling, std::size_t particles)
@@ -102,10 +104,9 @@ CellGrid::Crossing CellGrid::next_crossing(std::int32_t cell, const Vec3& r, con
   const double top = layer_top(cz);
   bool leaves_through_top = false;
   if (std::isfinite(top) && v.z() > 0.0) {
-    const double rise = std::max(top - r.z(), 0.0);
-    const double disc = v.z() * v.z() - 2.0 * g * rise;
-    if (disc >= 0.0) {
-      consider(2.0 * rise / (v.z() + std::sqrt(disc)), z_up);
+    const double climb = rise_time(std::max(top - r.z(), 0.0), v.z(), g);
+    if (std::isfinite(climb)) {
+      consider(climb, z_up);
       leaves_through_top = true;
     }
   }

@@ -16,15 +16,18 @@
 
 namespace granular {
 
-[[nodiscard]] inline double predict_pair(const Vec3& dr, const Vec3& dv, double sigma) {
+// The same from b = dr.dv and c = |dr|^2 - sigma^2, for a caller that has them.
+[[nodiscard]] inline double predict_pair(double b, double c, const Vec3& dv) {
   constexpr double never = std::numeric_limits<double>::infinity();
-  const double b = dr.dot(dv);
   if (b >= 0.0) return never;
-  const double c = dr.squaredNorm() - sigma * sigma;
   if (c <= 0.0) return 0.0;
   const double disc = b * b - dv.squaredNorm() * c;
   if (disc < 0.0) return never;
   return c / (-b + std::sqrt(disc));
+}
+
+[[nodiscard]] inline double predict_pair(const Vec3& dr, const Vec3& dv, double sigma) {
+  return predict_pair(dr.dot(dv), dr.squaredNorm() - sigma * sigma, dv);
 }
 
 }  // namespace granular

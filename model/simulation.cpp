@@ -130,7 +130,7 @@ void Simulation::predict(std::size_t i) {
     const double sigma = r + q.radius;
     const double c = dr.squaredNorm() - sigma * sigma;
     if (c > -2.0 * b * (best.time - now_)) continue;
-    const double t = now_ + predict_pair(dr, dv, sigma);
+    const double t = now_ + predict_pair(b, c, dv);
     if (t < best.time || (t == best.time && best.kind == EventKind::pair && j < best.partner))
       best = {t, EventKind::pair, j, q.contacts};
   }

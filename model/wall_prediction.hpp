@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "model/units.hpp"
+#include "model/flight.hpp"
 
 namespace granular {
 
@@ -25,9 +25,7 @@ namespace granular {
   const double gap = lid_z - z - radius;
   if (vz <= 0.0) return never;
   if (gap <= 0.0) return 0.0;
-  const double disc = vz * vz - 2.0 * g * gap;
-  if (disc < 0.0) return never;
-  return 2.0 * gap / (vz + std::sqrt(disc));
+  return rise_time(gap, vz, g);
 }
 
 }  // namespace granular
