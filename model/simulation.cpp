@@ -112,27 +112,40 @@ void Simulation::predict(std::size_t i) {
     consider(predict_lid(*scene_.lid_height, x.z(), v.z(), r, gravity_), EventKind::lid, 0);
 
   // Pairs: gather the neighbours first and prefetch their states, so that their
-  // cache misses overlap; then the quadratic, rejected cheaply where it can be.
+  // cache misses overlap. Then two passes. The first computes, for every
+  // candidate, b = dr.dv and c = |dr|^2 - sigma^2 and keeps, without a branch,
+  // those approaching (b < 0) within reach of the best event so far: the contact
+  // time is at least the root c / (-2b) of the quadratic's linear part. About
+  // half the candidates recede, at random, and a branch on it was the engine's
+  // most mispredicted. The sphere itself is among the candidates and drops out
+  // there (dr = dv = 0, so b = 0). The second pass solves the quadratic for the
+  // few kept, in the same order and with the same running bound as one pass
+  // would: the bits are those of the single pass.
   const std::size_t count = grid_.gather_neighbours(p.cell, candidates_);
   const std::int32_t* candidates = candidates_.data();
   for (std::size_t k = 0; k < count; ++k) __builtin_prefetch(&particles_[candidates[k]]);
+  if (approaching_.size() < count) approaching_.resize(count);
+  Approach* kept = approaching_.data();
+  const double reach = best.time - now_;
+  std::size_t n = 0;
   for (std::size_t k = 0; k < count; ++k) {
     const std::int32_t j = candidates[k];
-    if (static_cast<std::size_t>(j) == i) continue;
     const Particle& q = particles_[j];
     const double dt = now_ - q.time;
     const Vec3 dr = separation(x, flight_position(q.position, q.velocity, dt, gravity_));
     const Vec3 dv = v - flight_velocity(q.velocity, dt, gravity_);
-    // Before the square root: the contact time is at least the root c / (-2b) of
-    // the quadratic's linear part (c = |dr|^2 - sigma^2, b = dr.dv).
     const double b = dr.dot(dv);
-    if (b >= 0.0) continue;
     const double sigma = r + q.radius;
     const double c = dr.squaredNorm() - sigma * sigma;
+    kept[n] = {j, b, c, dv};
+    n += static_cast<std::size_t>((b < 0.0) & (c <= -2.0 * b * reach));
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& [j, b, c, dv] = kept[k];
     if (c > -2.0 * b * (best.time - now_)) continue;
     const double t = now_ + predict_pair(b, c, dv);
     if (t < best.time || (t == best.time && best.kind == EventKind::pair && j < best.partner))
-      best = {t, EventKind::pair, j, q.contacts};
+      best = {t, EventKind::pair, j, particles_[j].contacts};
   }
 
   // The plate last: its search stops at the best event found so far.

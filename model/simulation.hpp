@@ -119,7 +119,14 @@ class Simulation {
   [[nodiscard]] Vec3 separation(const Vec3& a, const Vec3& b) const;  // a - b, nearest image if periodic
   EventCounts counts_;
   Diagnostics diagnostics_;
-  std::vector<std::int32_t> candidates_;  // scratch of predict(): the neighbours gathered
+  // Scratch of predict(): the neighbours gathered, and those found approaching.
+  struct Approach {
+    std::int32_t partner;
+    double b, c;  // dr.dv and |dr|^2 - sigma^2
+    Vec3 dv;
+  };
+  std::vector<std::int32_t> candidates_;
+  std::vector<Approach> approaching_;
 };
 
 }  // namespace granular
