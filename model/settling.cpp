@@ -25,13 +25,29 @@ const EventCounts* counts_at(const LayerRecord& record, std::int64_t s) {
 
 }  // namespace
 
-Response response_from_landings(std::span<const double> landings) {
-  if (landings.size() < 3) return Response::unknown;
-  for (const auto& [p, response] : {std::pair{1.0, Response::f1}, {2.0, Response::f2}, {4.0, Response::f4}}) {
-    bool all = true;
-    for (std::size_t i = 1; i < landings.size() && all; ++i) all = std::abs(landings[i] - landings[i - 1] - p) <= 0.25;
-    if (all) return response;
+namespace {
+
+// Whether the landings repeat after p cycles: every landing that has room for a
+// partner p cycles later (or earlier) inside (begin, end] has one there, within
+// 1/4 cycle.
+bool repeats_after(std::span<const double> landings, double p, double begin, double end) {
+  constexpr double tolerance = 0.25;
+  const auto has_landing_near = [&](double t) {
+    return std::any_of(landings.begin(), landings.end(), [&](double u) { return std::abs(u - t) <= tolerance; });
+  };
+  for (const double t : landings) {
+    if (t + p + tolerance <= end && !has_landing_near(t + p)) return false;
+    if (t - p - tolerance >= begin && !has_landing_near(t - p)) return false;
   }
+  return true;
+}
+
+}  // namespace
+
+Response response_from_landings(std::span<const double> landings, double begin, double end) {
+  if (landings.empty()) return Response::unknown;
+  for (const auto& [p, response] : {std::pair{1.0, Response::f1}, {2.0, Response::f2}, {4.0, Response::f4}})
+    if (end - begin >= 2.0 * p + 0.5 && repeats_after(landings, p, begin, end)) return response;
   return Response::unknown;
 }
 
@@ -114,7 +130,8 @@ WindowSummary summarize_window(std::span<const CycleState> states, std::size_t f
   w.q6 /= n;
   w.contrast /= n;
   w.contacts_per_particle_per_cycle /= n;
-  w.layer_flight = response_from_landings(landings);
+  w.layer_flight = response_from_landings(landings, static_cast<double>(w.first_cycle),
+                                          static_cast<double>(states[first + count - 1].cycle + 1));
   return w;
 }
 

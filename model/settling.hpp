@@ -26,11 +26,16 @@
 //      (5 %, about the wavelength's spread from cycle to cycle at L = 100);
 //   4. the layer's flight period is known and the same in A and B: from the
 //      landings of the layer (layer_collisions, layer_flight.hpp) in the
-//      window, the period is p cycles (p = 1, 2 or 4) when every interval
-//      between consecutive landings lies within 1/4 cycle of p, unknown
-//      otherwise (or with fewer than two intervals). Intervals, not counts per
-//      cycle, so that a landing close to a cycle boundary (at Gamma = 6 the
-//      layer lands near t = kT) cannot flip the verdict.
+//      window, the period is the least p cycles (p = 1, 2 or 4) after which
+//      the landings repeat: every landing with room for a partner p cycles
+//      later (or earlier) inside the window has one there, within 1/4 cycle.
+//      Unknown otherwise, or when the window is shorter than 2p + 1/2 cycles.
+//      A repeat of the times, not a count per cycle, so that a landing close
+//      to a cycle boundary (at Gamma = 6 the layer lands near t = kT) cannot
+//      flip the verdict; and a repeat of all the landings, not one interval,
+//      because a periodic flight may land more than once per period (at
+//      Gamma = 7 the layer lands three times every four cycles, after flights
+//      of about 0.65, 2.05 and 1.3 cycles: data/fig1/panel_h.states.csv).
 // Each clause names a way a transient can look steady for a while; none is a
 // guess at a cycle count.
 #include <cstdint>
@@ -52,8 +57,9 @@ struct CycleState {
   double contacts_per_particle = 0.0;  // every contact in the cycle, a pair counting for both spheres, / P
 };
 
-// The period of the layer's flight from its landing times t / T, in order (rule 4 above).
-Response response_from_landings(std::span<const double> landings_over_period);
+// The period of the layer's flight from its landing times t / T in the window
+// begin < t <= end, in order (rule 4 above).
+Response response_from_landings(std::span<const double> landings, double begin, double end);
 
 // The complete cycles of a record (cycles whose every sample is in it).
 std::vector<CycleState> cycle_states(const LayerRecord& record, std::int64_t particles);

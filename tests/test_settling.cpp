@@ -2,6 +2,8 @@
 // turn), and the cycle states read from a real record.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "model/run.hpp"
 #include "model/settling.hpp"
 #include "support.hpp"
@@ -95,14 +97,43 @@ TEST(Settling, AChangingFlightPeriodHasNotSettled) {
   EXPECT_EQ(v.reason, "the layer's flight period is unknown or changing");
 }
 
-TEST(Settling, FlightPeriodFromTheIntervalsBetweenLandings) {
-  EXPECT_EQ(response_from_landings(std::vector<double>{0.8, 1.8, 2.79, 3.81}), Response::f1);
+TEST(Settling, FlightPeriodIsTheLeastShiftAfterWhichTheLandingsRepeat) {
+  using V = std::vector<double>;
+  EXPECT_EQ(response_from_landings(V{0.8, 1.8, 2.79, 3.81}, 0, 4), Response::f1);
   // Every other cycle, landing on both sides of the cycle boundary: still period 2.
-  EXPECT_EQ(response_from_landings(std::vector<double>{1.98, 4.03, 5.99, 8.02, 9.97}), Response::f2);
-  EXPECT_EQ(response_from_landings(std::vector<double>{0.5, 4.4, 8.6}), Response::f4);
-  EXPECT_EQ(response_from_landings(std::vector<double>{0.5, 1.5, 3.5}), Response::unknown);  // 1 then 2
-  EXPECT_EQ(response_from_landings(std::vector<double>{0.5, 1.5}), Response::unknown);       // one interval
-  EXPECT_EQ(response_from_landings(std::vector<double>{0.5, 1.8, 3.1}), Response::unknown);  // 1.3: neither
+  EXPECT_EQ(response_from_landings(V{1.98, 4.03, 5.99, 8.02, 9.97}, 0, 10), Response::f2);
+  EXPECT_EQ(response_from_landings(V{0.5, 4.4, 8.6}, 0, 9), Response::f4);
+  EXPECT_EQ(response_from_landings(V{0.5, 1.5, 3.5}, 0, 4), Response::unknown);  // 1 then 2
+  EXPECT_EQ(response_from_landings(V{0.5, 1.8, 3.1}, 0, 4), Response::unknown);  // 1.3: neither
+  EXPECT_EQ(response_from_landings(V{0.5, 1.5}, 0, 2), Response::unknown);       // too short a window for any p
+  EXPECT_EQ(response_from_landings(V{}, 0, 20), Response::unknown);              // no landing at all
+  EXPECT_EQ(response_from_landings(V{10.3}, 0, 20), Response::unknown);          // one landing, no repeat
+}
+
+TEST(Settling, AFlightThatLandsThreeTimesEveryFourCyclesHasPeriodFour) {
+  // The landing times of Figure 1 panel (h) at Gamma = 7 (data/fig1/panel_h.states.csv,
+  // cycles 386 .. 405): phases 0.12 and 0.78, then 0.83 two cycles later.
+  std::vector<double> landings;
+  for (double k = 386; k < 406; k += 4)
+    for (const double t : {k + 0.122, k + 0.781, k + 2.834}) landings.push_back(t);
+  EXPECT_EQ(response_from_landings(landings, 386, 406), Response::f4);
+  // One landing more, once: no period.
+  std::vector<double> extra = landings;
+  extra.insert(extra.begin() + 5, 391.5);
+  EXPECT_EQ(response_from_landings(extra, 386, 406), Response::unknown);
+  // Landings every cycle with a second landing every other cycle: period 2, not 1.
+  std::vector<double> two;
+  for (int k = 0; k < 20; ++k) {
+    two.push_back(k + 0.8);
+    if (k % 2 == 0) two.push_back(k + 0.3);
+  }
+  std::sort(two.begin(), two.end());
+  EXPECT_EQ(response_from_landings(two, 0, 20), Response::f2);
+}
+
+TEST(Settling, ALandingJustOutsideTheWindowDoesNotBreakThePeriod) {
+  // Period 4; the partner of the landing at 15.8 comes at 20.02, after the window (0, 20].
+  EXPECT_EQ(response_from_landings(std::vector<double>{3.8, 8.02, 11.8, 15.8}, 0, 20), Response::f4);
 }
 
 TEST(Settling, CycleStatesOfARealRecordAddUpToTheRunsCounts) {
