@@ -225,6 +225,7 @@ int run_panel(const std::string& panel, const Preset& p, const std::string& comm
   // still names the commit that computed its cycles.
   if (simulate) append_provenance(p, panel, command + " | started at cycle " + std::to_string(first_cycle));
   const auto session_start = std::chrono::steady_clock::now();
+  const double session_cpu_start = process_cpu_seconds();
   install_stop_handlers();
   RunResult result;
   SettleVerdict verdict;
@@ -268,12 +269,13 @@ int run_panel(const std::string& panel, const Preset& p, const std::string& comm
   const PanelOutputs out = write_panel(panel, scene, record, verdict, run, p);
   write_text_atomically(join(p.out_dir, "panel_" + panel + ".row.csv"), out.row_header + "\n" + out.row + "\n");
   if (simulate) {
-    // CPU beside wall: a session whose CPU falls short of its wall shared its core or was paused.
+    // CPU beside wall, over the same span: a session (one thread) whose CPU
+    // falls short of its wall shared its core or was paused.
     const double session_wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
     append_provenance(p, panel, command + " | cycles " + std::to_string(first_cycle) + " -> " + std::to_string(done) +
                                  " | wall so far " + fixed(run.wall_seconds, 0) + " s | this session: wall " +
-                                 fixed(session_wall, 0) + " s, CPU " + fixed(process_cpu_seconds(), 0) + " s | " +
+                                 fixed(session_wall, 0) + " s, CPU " + fixed(process_cpu_seconds() - session_cpu_start, 0) + " s | " +
                                  verdict.reason);
   }
   std::printf("panel %s: %s after %lld cycles (%s); outputs in %s/\n", panel.c_str(),

@@ -23,31 +23,48 @@ const EventCounts* counts_at(const LayerRecord& record, std::int64_t s) {
   return &samples[static_cast<std::size_t>(i)].counts;
 }
 
-}  // namespace
+// The tolerance, in cycles, within which a landing repeats another (rule 4 of settling.hpp).
+constexpr double kLandingTolerance = 0.25;
 
-namespace {
-
-// Whether the landings repeat after p cycles: every landing that has room for a
-// partner p cycles later (or earlier) inside (begin, end] has one there, within
-// 1/4 cycle.
-bool repeats_after(std::span<const double> landings, double p, double begin, double end) {
-  constexpr double tolerance = 0.25;
-  const auto has_landing_near = [&](double t) {
-    return std::any_of(landings.begin(), landings.end(), [&](double u) { return std::abs(u - t) <= tolerance; });
-  };
+// Whether the landings, shifted by `shift` cycles, fall on landings: each one
+// whose shifted time lies inside the window (begin, end] with its tolerance
+// has a landing within the tolerance there, the nearest, and no two share
+// one (their partners come in their own order). Landings sorted.
+bool shift_maps_landings_onto_landings(std::span<const double> landings, double shift, double begin, double end) {
+  std::ptrdiff_t previous = -1;
+  const auto n = static_cast<std::ptrdiff_t>(landings.size());
   for (const double t : landings) {
-    if (t + p + tolerance <= end && !has_landing_near(t + p)) return false;
-    if (t - p - tolerance >= begin && !has_landing_near(t - p)) return false;
+    const double target = t + shift;
+    if (target - kLandingTolerance < begin || target + kLandingTolerance > end) continue;
+    std::ptrdiff_t k = std::lower_bound(landings.begin(), landings.end(), target) - landings.begin();
+    if (k == n || (k > 0 && target - landings[k - 1] <= landings[k] - target)) --k;  // the nearer neighbour
+    if (std::abs(landings[k] - target) > kLandingTolerance || k <= previous) return false;
+    previous = k;
   }
+  return true;
+}
+
+// Whether the landings repeat after p cycles: under every shift by a multiple
+// of p, forward and back, that fits in the window (all multiples, so that a
+// phase drifting by less than the tolerance per period does not pass).
+bool repeats_after(std::span<const double> landings, double p, double begin, double end) {
+  for (double shift = p; shift + 2.0 * kLandingTolerance <= end - begin; shift += p)
+    if (!shift_maps_landings_onto_landings(landings, shift, begin, end) ||
+        !shift_maps_landings_onto_landings(landings, -shift, begin, end))
+      return false;
   return true;
 }
 
 }  // namespace
 
 Response response_from_landings(std::span<const double> landings, double begin, double end) {
+  if (!std::is_sorted(landings.begin(), landings.end()))
+    throw std::invalid_argument("response_from_landings: the landing times must be in order");
   if (landings.empty()) return Response::unknown;
+  // A period p is tried only in a window of at least 2p + 2 tolerances, in
+  // which every landing has room for a partner on at least one side.
   for (const auto& [p, response] : {std::pair{1.0, Response::f1}, {2.0, Response::f2}, {4.0, Response::f4}})
-    if (end - begin >= 2.0 * p + 0.5 && repeats_after(landings, p, begin, end)) return response;
+    if (end - begin >= 2.0 * (p + kLandingTolerance) && repeats_after(landings, p, begin, end)) return response;
   return Response::unknown;
 }
 

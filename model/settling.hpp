@@ -27,15 +27,20 @@
 //   4. the layer's flight period is known and the same in A and B: from the
 //      landings of the layer (layer_collisions, layer_flight.hpp) in the
 //      window, the period is the least p cycles (p = 1, 2 or 4) after which
-//      the landings repeat: every landing with room for a partner p cycles
-//      later (or earlier) inside the window has one there, within 1/4 cycle.
-//      Unknown otherwise, or when the window is shorter than 2p + 1/2 cycles.
-//      A repeat of the times, not a count per cycle, so that a landing close
-//      to a cycle boundary (at Gamma = 6 the layer lands near t = kT) cannot
-//      flip the verdict; and a repeat of all the landings, not one interval,
-//      because a periodic flight may land more than once per period (at
-//      Gamma = 7 the layer lands three times every four cycles, after flights
-//      of about 0.65, 2.05 and 1.3 cycles: data/fig1/panel_h.states.csv).
+//      the landings repeat: under every shift by a multiple of p, forward and
+//      back, each landing whose shifted time lies inside the window (with the
+//      tolerance of 1/4 cycle) finds a landing within 1/4 cycle of it, the
+//      nearest, and no two landings find the same one. A period p is tried
+//      only in a window of at least 2p + 1/2 cycles (every landing then has
+//      room for a partner on one side at least); unknown if none repeats.
+//      The repeat of times, not a count per cycle, so that a landing close to
+//      a cycle boundary (at Gamma = 6 the layer lands near t = kT) cannot flip
+//      the verdict; of all the landings, because a periodic flight can land
+//      more than once per period (at Gamma = 7 the layer lands three times
+//      every four cycles, the landings 0.65, 2.05 and 1.3 cycles apart:
+//      data/fig1/panel_h.states.csv); one to one and under every multiple,
+//      so that an extra landing next to a regular one, or a phase drifting
+//      by a little each period, is not a repeat.
 // Each clause names a way a transient can look steady for a while; none is a
 // guess at a cycle count.
 #include <cstdint>
@@ -58,7 +63,7 @@ struct CycleState {
 };
 
 // The period of the layer's flight from its landing times t / T in the window
-// begin < t <= end, in order (rule 4 above).
+// begin < t <= end (rule 4 above). Throws std::invalid_argument unless they are in order.
 Response response_from_landings(std::span<const double> landings, double begin, double end);
 
 // The complete cycles of a record (cycles whose every sample is in it).
@@ -79,8 +84,8 @@ struct WindowSummary {
   double class_share = 0.0;
   double wavelength = 0.0, q2 = 0.0, q4 = 0.0, q6 = 0.0, contrast = 0.0;  // means
   double contacts_per_particle_per_cycle = 0.0;
-  Response layer_flight = Response::unknown;  // from the landings in the window (rule 4 above):
-                                              // f1 lands every cycle, f2 every other, f4 every fourth
+  Response layer_flight = Response::unknown;  // from the landings in the window (rule 4 above): they
+                                              // repeat every cycle (f1), every 2 (f2) or every 4 (f4)
 };
 
 // Throws std::invalid_argument unless count >= 1 and first + count <= states.size().

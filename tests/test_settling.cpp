@@ -117,10 +117,12 @@ TEST(Settling, AFlightThatLandsThreeTimesEveryFourCyclesHasPeriodFour) {
   for (double k = 386; k < 406; k += 4)
     for (const double t : {k + 0.122, k + 0.781, k + 2.834}) landings.push_back(t);
   EXPECT_EQ(response_from_landings(landings, 386, 406), Response::f4);
-  // One landing more, once: no period.
-  std::vector<double> extra = landings;
-  extra.insert(extra.begin() + 5, 391.5);
-  EXPECT_EQ(response_from_landings(extra, 386, 406), Response::unknown);
+  // One landing more, once, far from the others or close beside one: no period.
+  for (const double t : {391.5, 390.95}) {
+    std::vector<double> extra = landings;
+    extra.insert(std::upper_bound(extra.begin(), extra.end(), t), t);
+    EXPECT_EQ(response_from_landings(extra, 386, 406), Response::unknown) << t;
+  }
   // Landings every cycle with a second landing every other cycle: period 2, not 1.
   std::vector<double> two;
   for (int k = 0; k < 20; ++k) {
@@ -129,6 +131,36 @@ TEST(Settling, AFlightThatLandsThreeTimesEveryFourCyclesHasPeriodFour) {
   }
   std::sort(two.begin(), two.end());
   EXPECT_EQ(response_from_landings(two, 0, 20), Response::f2);
+}
+
+TEST(Settling, ALandingRepeatsOneToOneAndUnderEveryMultipleOfThePeriod) {
+  using V = std::vector<double>;
+  V every;  // once a cycle at phase 0.8
+  for (int k = 0; k < 20; ++k) every.push_back(k + 0.8);
+  ASSERT_EQ(response_from_landings(every, 0, 20), Response::f1);
+  V extra = every;  // one landing more, at 5.0: nothing repeats it
+  extra.insert(extra.begin() + 5, 5.0);
+  EXPECT_EQ(response_from_landings(extra, 0, 20), Response::unknown);
+  V stray = every;  // in the last cycle, where only a partner one cycle earlier could repeat it
+  stray.insert(stray.end() - 1, 19.5);
+  EXPECT_EQ(response_from_landings(stray, 0, 20), Response::unknown);
+  // Two landings close together in even cycles, one in odd ones: period 2,
+  // though every landing has some landing within 1/4 cycle one cycle on.
+  V pairs;
+  for (int k = 0; k < 20; ++k) {
+    if (k % 2 == 0) pairs.push_back(k + 0.6);
+    pairs.push_back(k + 0.8);
+  }
+  EXPECT_EQ(response_from_landings(pairs, 0, 20), Response::f2);
+  // Landings 1.2 cycles apart: each interval is within 1/4 cycle of 1, the
+  // phase drifts, and nothing repeats.
+  V drift;
+  for (double t = 0.1; t <= 20; t += 1.2) drift.push_back(t);
+  EXPECT_EQ(response_from_landings(drift, 0, 20), Response::unknown);
+  // Period 4 needs a window of 8.5 cycles at least.
+  EXPECT_EQ(response_from_landings(V{0.5, 4.5}, 0, 8), Response::unknown);
+  EXPECT_EQ(response_from_landings(V{0.5, 4.5, 8.5}, 0, 8.5), Response::f4);
+  EXPECT_THROW(response_from_landings(V{2.0, 1.0}, 0, 4), std::invalid_argument);
 }
 
 TEST(Settling, ALandingJustOutsideTheWindowDoesNotBreakThePeriod) {
