@@ -31,6 +31,7 @@
 #include <sstream>
 
 #include "model/atomic_file.hpp"
+#include "model/checkpoint.hpp"
 #include "model/csv_table.hpp"
 #include "model/layer_record.hpp"
 #include "model/provenance.hpp"
@@ -62,8 +63,6 @@ constexpr std::int64_t trace_cycles = 8;    // cycles in the Figure 4 trace
 
 std::string join(const std::string& dir, const std::string& name) { return dir + "/" + name; }
 
-
-
 void write_matrix(std::ostream& out, const HeightField& f) {
   const int n = f.cells_per_side;
   for (int iy = 0; iy < n; ++iy) {
@@ -78,7 +77,8 @@ struct PanelOutputs {
 
 // Everything a panel writes besides its run folder, from its record.
 PanelOutputs write_panel(const std::string& panel, const Scene& scene, const LayerRecord& record,
-                         const SettleVerdict& verdict, const RunRecord& run, const Preset& p) {
+                         const SettleVerdict& verdict, const RunRecord& run, const Diagnostics& diag,
+                         const Preset& p) {
   const std::string dir = p.out_dir;
   const std::string stem = join(dir, "panel_" + panel);
   const WindowSummary& w = verdict.last;
@@ -172,11 +172,11 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
       << to_string(w.pattern_class) << ',' << to_string(response) << ',' << to_string(w.layer_flight) << ','
       << opt(c.c1) << ',' << opt(c.c2) << ',' << opt(c.c4) << ',' << w.class_share << ',' << phase << ','
       << (verdict.settled ? "yes" : "no") << ',' << '"' << verdict.reason << '"' << ',' << p.settle.window << ','
-      << (cycles > 0 ? wall / cycles : 0.0) << ',' << scene.seed << ',' << build_commit() << ','
-      << '"' << machine_class() << '"';
+      << (cycles > 0 ? wall / cycles : 0.0) << ',' << diag.deepest_overlap << ',' << diag.floor_kicks << ','
+      << diag.tc_elastic << ',' << scene.seed << ',' << build_commit() << ',' << '"' << machine_class() << '"';
   return {"panel,gamma,f_star,particles,box,cycles,wall_s,collisions_per_particle_per_cycle,lambda,lambda_star,"
           "q2,q4,q6,contrast,pattern,period,layer_flight_period,c1,c2,c4,class_share,strongest_phase,settled,"
-          "settle_reason,settle_window,wall_s_per_cycle,seed,commit,machine",
+          "settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,floor_kicks,tc_elastic,seed,commit,machine",
           row.str()};
 }
 
@@ -262,11 +262,13 @@ int run_panel(const std::string& panel, const Preset& p, const std::string& comm
                        std::to_string(done) + "; so far: " + verdict.reason;
     }
   }
-  if (run.cycles.empty() && std::filesystem::exists(cp)) {  // not run in this process: the wall time so far
+  Diagnostics diag;  // over the whole run, from its latest checkpoint
+  if (std::filesystem::exists(cp)) {
     const H5File f = H5File::open_read(cp);
-    run.wall_seconds = f.read_attribute<double>("/", "wall_seconds");
+    if (run.cycles.empty()) run.wall_seconds = f.read_attribute<double>("/", "wall_seconds");  // not run here
+    diag = read_diagnostics(f);
   }
-  const PanelOutputs out = write_panel(panel, scene, record, verdict, run, p);
+  const PanelOutputs out = write_panel(panel, scene, record, verdict, run, diag, p);
   write_text_atomically(join(p.out_dir, "panel_" + panel + ".row.csv"), out.row_header + "\n" + out.row + "\n");
   if (simulate) {
     // CPU beside wall, over the same span: a session (one thread) whose CPU
@@ -293,6 +295,9 @@ int table(const Preset& p) {
       missing += " " + panel;
       continue;
     }
+    if (!header.empty() && h != header)
+      throw std::runtime_error("panel " + panel + "'s row (panel_" + panel + ".row.csv) has other columns than " +
+                               "the panels before it: run `fig1 analyse " + panel + "` to rewrite it");
     header = h;
     body += r + "\n";
   }

@@ -96,10 +96,10 @@ int summary(const std::string& folder, std::int64_t from) {
   }
   std::printf("\ncontacts per particle per cycle %.2f; wall %.2f s per cycle\n",
               mean.contacts_per_particle(scene.particles) / cycles, (wall[last] - wall[first]) / cycles);
+  const Diagnostics diag = read_diagnostics(f);
   std::printf("deepest overlap at a contact %.3e D; rebound-floor kicks %llu; TC elastic %llu (whole run)\n",
-              f.read_attribute<double>("/", "deepest_overlap"),
-              static_cast<unsigned long long>(f.read_attribute<std::uint64_t>("/", "floor_kicks")),
-              static_cast<unsigned long long>(f.read_attribute<std::uint64_t>("/", "tc_elastic")));
+              diag.deepest_overlap, static_cast<unsigned long long>(diag.floor_kicks),
+              static_cast<unsigned long long>(diag.tc_elastic));
   if (f.has_attribute("/", "commit"))
     std::printf("latest session: commit %s on %s\n", f.read_attribute<std::string>("/", "commit").c_str(),
                 f.read_attribute<std::string>("/", "machine").c_str());

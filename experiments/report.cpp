@@ -8,6 +8,7 @@
 // (Figure 1) and from the text (t_d = t_g = T/2). A missing input is reported
 // as not run, not an error. The verdict rules are stated in the report.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -90,6 +91,22 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
      << " not settled or not run. Commit and machine of each panel: the `commit` and `machine` columns of `"
      << summary << "`, and `" << dir << "/panel_*.provenance` (one line per session).\n\n"
      << "![Figure 1](" << figure << ")\n\n";
+
+  // The hard cases at scale (DESIGN.md sections 4 and 6): the deepest overlap of
+  // every run and what its regularisations did, over all its cycles.
+  if (!ours.has("deepest_overlap")) return;  // a summary written before these columns
+  md << "Robustness over each whole run (from the checkpoint's diagnostics; the bound is 1e-9 D, DESIGN.md "
+        "section 6):\n\n"
+     << "| panel | cycles | deepest overlap at a contact (D) | rebound-floor kicks | contacts made elastic (TC) |\n"
+     << "|---|---|---|---|---|\n";
+  double deepest = 0.0;
+  for (std::size_t r = 0; r < ours.rows(); ++r) {
+    deepest = std::max(deepest, ours.number(r, "deepest_overlap"));
+    md << "| " << ours.cell(r, "panel") << " | " << ours.cell(r, "cycles") << " | " << ours.cell(r, "deepest_overlap")
+       << " | " << ours.cell(r, "floor_kicks") << " | " << ours.cell(r, "tc_elastic") << " |\n";
+  }
+  md << "\nDeepest of all: " << deepest << " D" << (deepest <= 1e-9 ? ", within the bound" : ", **beyond the bound**")
+     << ".\n\n";
 }
 
 // Panel -> "squares, f/2, settled" (or "..., not settled") from a summary.csv; empty if it is absent.

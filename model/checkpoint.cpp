@@ -169,11 +169,7 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
   EventCounts counts;
   for (const auto& field : EventCounts::fields)
     counts.*field.member = f.read_attribute<std::uint64_t>("/", std::string("count_") + field.name);
-  Diagnostics diag;
-  diag.deepest_overlap = f.read_attribute<double>("/", "deepest_overlap");
-  diag.pair_virial = f.read_attribute<double>("/", "pair_virial");
-  diag.floor_kicks = f.read_attribute<std::uint64_t>("/", "floor_kicks");
-  diag.tc_elastic = f.read_attribute<std::uint64_t>("/", "tc_elastic");
+  const Diagnostics diag = read_diagnostics(f);
 
   RunRecord record;
   record.wall_seconds = f.read_attribute<double>("/", "wall_seconds");
@@ -193,6 +189,15 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
   return {Simulation(scene, std::move(ps), std::move(events), f.read_attribute<double>("/", "time"), counts, diag,
                      f.read_attribute<double>("/", "next_reorder")),
           std::move(record)};
+}
+
+Diagnostics read_diagnostics(const H5File& f) {
+  Diagnostics diag;
+  diag.deepest_overlap = f.read_attribute<double>("/", "deepest_overlap");
+  diag.pair_virial = f.read_attribute<double>("/", "pair_virial");
+  diag.floor_kicks = f.read_attribute<std::uint64_t>("/", "floor_kicks");
+  diag.tc_elastic = f.read_attribute<std::uint64_t>("/", "tc_elastic");
+  return diag;
 }
 
 }  // namespace granular

@@ -41,4 +41,8 @@ struct Restored {
 // Throws if the file's scene differs from `scene` (canonical text), naming the file.
 [[nodiscard]] Restored load_checkpoint(const std::string& path, const Scene& scene);
 
+// The diagnostics of an open checkpoint alone (the deepest overlap and what the
+// regularisations did, over the whole run), without restoring the run.
+[[nodiscard]] Diagnostics read_diagnostics(const H5File& checkpoint);
+
 }  // namespace granular
