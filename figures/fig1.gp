@@ -60,11 +60,15 @@ do for [i = 1:8] {
 set datafile separator whitespace
 set datafile nocolumnheaders
 
-# Grey scale per panel: black at the lowest cell, white at the highest, but never
-# over less than 2 h_floor (then centred on the field's mid-range), so that a flat
-# layer (roughness ~0.06 D) stays an even grey instead of showing its noise at
-# full contrast, while a pattern (amplitude ~1 D) spans black to white.
+# Grey scale per panel: black to white over the field's mean +- 2.5 standard
+# deviations (within its lowest and highest cells), which spans a standing wave
+# (a sinusoid of amplitude A has deviation A / sqrt 2 or more) while the few
+# cells of the heaps and troughs along the walls saturate instead of greying
+# out the pattern; never over less than 2 h_floor (then centred on that range's
+# middle), so that a flat layer (roughness ~0.06 D) stays an even grey instead
+# of showing its noise at full contrast.
 h_floor = 0.5
+spread = 2.5
 array LO[8]
 array HI[8]
 do for [i = 1:8] {
@@ -72,9 +76,13 @@ do for [i = 1:8] {
   HI[i] = h_floor
   if (FIELD[i] ne '') {
     stats FIELD[i] matrix index INDEX[i] using 3 nooutput
-    mid = 0.5 * (STATS_min + STATS_max)
-    LO[i] = STATS_max - STATS_min >= 2 * h_floor ? STATS_min : mid - h_floor
-    HI[i] = STATS_max - STATS_min >= 2 * h_floor ? STATS_max : mid + h_floor
+    lo = STATS_mean - spread * STATS_stddev
+    hi = STATS_mean + spread * STATS_stddev
+    lo = lo < STATS_min ? STATS_min : lo
+    hi = hi > STATS_max ? STATS_max : hi
+    mid = 0.5 * (lo + hi)
+    LO[i] = hi - lo >= 2 * h_floor ? lo : mid - h_floor
+    HI[i] = hi - lo >= 2 * h_floor ? hi : mid + h_floor
   }
 }
 
