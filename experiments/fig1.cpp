@@ -277,8 +277,8 @@ int run_panel(const std::string& panel, const Preset& p, const std::string& comm
         std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
     append_provenance(p, panel, command + " | cycles " + std::to_string(first_cycle) + " -> " + std::to_string(done) +
                                  " | wall so far " + fixed(run.wall_seconds, 0) + " s | this session: wall " +
-                                 fixed(session_wall, 0) + " s, CPU " + fixed(process_cpu_seconds() - session_cpu_start, 0) + " s | " +
-                                 verdict.reason);
+                                 fixed(session_wall, 0) + " s, CPU " +
+                                 fixed(process_cpu_seconds() - session_cpu_start, 0) + " s | " + verdict.reason);
   }
   std::printf("panel %s: %s after %lld cycles (%s); outputs in %s/\n", panel.c_str(),
               verdict.settled ? "settled" : "not settled", static_cast<long long>(done), verdict.reason.c_str(),

@@ -130,7 +130,8 @@ int pattern(const std::string& folder, std::int64_t window) {
   const auto opt = [](const std::optional<double>& v) { return v ? *v : std::nan(""); };
   std::printf("run %s: Gamma = %g, f* = %g, P = %lld, L = %g D, H = %.4f D\n", folder.c_str(), scene.gamma,
               scene.f_star, static_cast<long long>(scene.particles), scene.box, scene.depth());
-  std::printf("cycles %lld..%lld: %s (%.0f %% of cycles), waves %s (C1 %.3f, C2 %.3f, C4 %.3f), the layer's landings %s\n",
+  std::printf("cycles %lld..%lld: %s (%.0f %% of cycles), waves %s (C1 %.3f, C2 %.3f, C4 %.3f), "
+              "the layer's landings %s\n",
               static_cast<long long>(w.first_cycle), static_cast<long long>(w.first_cycle + w.cycles - 1),
               std::string(to_string(w.pattern_class)).c_str(), 100.0 * w.class_share,
               std::string(to_string(waves.period)).c_str(), opt(waves.correlations.c1), opt(waves.correlations.c2),

@@ -48,8 +48,8 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
      << "A panel is *reproduced* when it has settled (README.md, \"When a scene has settled\") in the paper's "
      << "class and, for a pattern, with the paper's period of the waves (the correlations of same-phase fields); "
      << "a flat layer has no waves, so there only the class is judged and the layer's flight is shown.\n\n"
-     << "| panel | Γ | f* | paper | ours | waves (C1, C2, C4) | layer's landings repeat every | λ* | Q2, Q4, Q6 | contrast (D) "
-        "| cycles | wall (s/cycle, total h) | collisions per sphere per cycle | verdict |\n"
+     << "| panel | Γ | f* | paper | ours | waves (C1, C2, C4) | layer's landings repeat every | λ* | Q2, Q4, Q6 "
+        "| contrast (D) | cycles | wall (s/cycle, total h) | collisions per sphere per cycle | verdict |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   int reproduced = 0, judged = 0;
   for (std::size_t p = 0; p < paper.rows(); ++p) {
