@@ -10,14 +10,19 @@
 // threshold (regardless of the rule's order and wavelength limits), and the
 // fraction the rule classifies as each pattern (the false-positive rates).
 // Rows with lambda < 4 cells are skipped (the smoothing takes most of such a
-// pattern, and Figure 1 has none).
+// pattern, and Figure 1 has none). A second table per box gives the peak power
+// fraction F (spectrum.hpp) of the same fields, and of --rough rough surfaces
+// (no pattern) for each correlation length of --lengths: whether a field has a
+// wavelength at all.
 //
 //   pattern_calibration [--sizes 100 40] [--fields 100] [--disordered 600] [--seed 1]
 //                       [--fractions 0.05 0.1 ... 0.4] [--jitter 0.05]
+//                       [--rough 200] [--lengths 0 0.5 1 1.5 2 3]
 //
 // Deterministic for given options (granular::Random); about 5 minutes at the
 // defaults on one core.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -34,6 +39,8 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::vector<double> wavelength_fractions{0.05, 0.1, 0.14, 0.2, 0.25, 0.3, 0.32, 0.34, 0.4};
   double jitter = kCalibrationWavelengthJitter;
+  int rough = 200;
+  std::vector<double> lengths{0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
   app.add_option("--sizes", sizes, "cells per side n of each box (cell side 1, L = n)")->check(CLI::Range(8, 1000));
   app.add_option("--fields", fields, "noisy ideal fields per pattern and row")->check(CLI::Range(1, 100000));
   app.add_option("--disordered", disordered, "disordered fields per row")->check(CLI::Range(1, 100000));
@@ -41,6 +48,8 @@ int main(int argc, char** argv) {
   app.add_option("--fractions", wavelength_fractions, "the rows' lambda / L")->check(CLI::Range(0.01, 0.7));
   app.add_option("--jitter", jitter, "relative wavelength spread of the fields of a row (+-)")
       ->check(CLI::Range(0.0, 0.2));
+  app.add_option("--rough", rough, "rough surfaces per correlation length")->check(CLI::Range(1, 100000));
+  app.add_option("--lengths", lengths, "correlation lengths of the rough surfaces, in D")->check(CLI::Range(0.0, 20.0));
   CLI11_PARSE(app, argc, argv);
 
   std::printf("# pattern_calibration --fields %d --disordered %d --seed %llu --jitter %.3g (commit %s)\n", fields,
@@ -54,6 +63,7 @@ int main(int argc, char** argv) {
     std::printf("# lam/L  L/lam   lam | ideal Q2   Q4   Q6 | noisy min rho  s    q    h | correct s/q/h"
                 " | disord. p95 rho2 rho4 rho6 | rho>=t %%  2    4    6 | classified %% s    q    h   any\n");
     int index = 0;
+    std::vector<CalibrationRow> rows;
     for (double fraction : wavelength_fractions) {
       const std::uint64_t row_seed =
           seed * 1000 + static_cast<std::uint64_t>(n) * 100 + static_cast<std::uint64_t>(index++);
@@ -71,6 +81,29 @@ int main(int argc, char** argv) {
                   100 * d.fraction_passing(4, kSquaresMinRho4), 100 * d.fraction_passing(6, kHexagonsMinRho6),
                   100 * d.fraction_classified_as(Pattern::stripes), 100 * d.fraction_classified_as(Pattern::squares),
                   100 * d.fraction_classified_as(Pattern::hexagons), 100 * any);
+      std::fflush(stdout);
+      rows.push_back(row);
+    }
+    std::printf("# peak power fraction F: smallest of each noisy ideal family; disordered rings: 5th percentile, smallest\n");
+    std::printf("# lam/L   lam | noisy min F  s    q    h | disord. p05  min\n");
+    for (const CalibrationRow& row : rows)
+      std::printf("  %5.2f %5.1f |            %.2f %.2f %.2f |         %.2f %.2f\n", row.wavelength_fraction,
+                  row.wavelength(), row.stripes.peak_fraction_quantile(0.0), row.squares.peak_fraction_quantile(0.0),
+                  row.hexagons.peak_fraction_quantile(0.0), row.disordered.peak_fraction_quantile(0.05),
+                  row.disordered.peak_fraction_quantile(0.0));
+    std::printf("# rough surfaces (%d per length): F median, 95th percentile, largest; %% with a wavelength <= %.2f L\n",
+                rough, kMaxWavelengthFraction);
+    std::printf("# length D | F median  p95  max | lam <= %.2f L %%\n", kMaxWavelengthFraction);
+    int length_index = 0;
+    for (double length : lengths) {
+      const CalibrationPopulation p = rough_surface_population(
+          length, n, 1.0, rough, seed * 1000 + static_cast<std::uint64_t>(n) * 100 + 50 + length_index++);
+      const auto resolved = std::count_if(p.fields.begin(), p.fields.end(), [&](const CalibratedField& f) {
+        return f.observables.wavelength.found && f.observables.wavelength.wavelength <= kMaxWavelengthFraction * n;
+      });
+      std::printf("  %8.2f |     %.2f %.2f %.2f |         %5.1f\n", length, p.peak_fraction_quantile(0.5),
+                  p.peak_fraction_quantile(0.95), p.peak_fraction_quantile(1.0),
+                  100.0 * static_cast<double>(resolved) / static_cast<double>(p.fields.size()));
       std::fflush(stdout);
     }
   }

@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -69,6 +70,14 @@ void write_matrix(std::ostream& out, const HeightField& f) {
     for (int ix = 0; ix < n; ++ix) out << (ix ? " " : "") << f.at(ix, iy);
     out << '\n';
   }
+}
+
+// A value, or nothing for a quantity that was not measured (NaN).
+std::string finite_or_empty(double value) {
+  std::ostringstream o;
+  o.precision(6);
+  if (std::isfinite(value)) o << value;
+  return o.str();
 }
 
 struct PanelOutputs {
@@ -129,12 +138,13 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
   const std::vector<CycleState> states = cycle_states(record, scene.particles);
   std::ostringstream sc;
   sc.precision(6);
-  sc << "cycle,strongest_phase,pattern,lambda,q2,q4,q6,contrast,plate_contacts,contacts_per_particle,landings\n";
+  sc << "cycle,strongest_phase,pattern,lambda,q2,q4,q6,contrast,peak_fraction,plate_contacts,contacts_per_particle,"
+        "landings\n";
   for (const CycleState& s : states) {
     sc << s.cycle << ',' << s.strongest_phase << ',' << to_string(s.pattern_class) << ','
        << s.pattern.wavelength.wavelength << ',' << s.pattern.symmetry.q2 << ',' << s.pattern.symmetry.q4 << ','
-       << s.pattern.symmetry.q6 << ',' << s.pattern.contrast << ',' << s.plate_contacts << ','
-       << s.contacts_per_particle << ',';
+       << s.pattern.symmetry.q6 << ',' << s.pattern.contrast << ',' << finite_or_empty(s.pattern.peak_fraction) << ','
+       << s.plate_contacts << ',' << s.contacts_per_particle << ',';
     for (std::size_t i = 0; i < s.landings.size(); ++i) sc << (i ? " " : "") << s.landings[i];
     sc << '\n';
   }
@@ -170,12 +180,13 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
       << states.size() << ',' << wall << ',' << w.contacts_per_particle_per_cycle << ',' << w.wavelength << ','
       << w.wavelength / scene.depth() << ',' << w.q2 << ',' << w.q4 << ',' << w.q6 << ',' << w.contrast << ','
       << to_string(w.pattern_class) << ',' << to_string(response) << ',' << to_string(w.layer_flight) << ','
-      << opt(c.c1) << ',' << opt(c.c2) << ',' << opt(c.c4) << ',' << w.class_share << ',' << phase << ','
+      << opt(c.c1) << ',' << opt(c.c2) << ',' << opt(c.c4) << ',' << finite_or_empty(w.peak_fraction) << ','
+      << w.class_share << ',' << phase << ','
       << (verdict.settled ? "yes" : "no") << ',' << '"' << verdict.reason << '"' << ',' << p.settle.window << ','
       << (cycles > 0 ? wall / cycles : 0.0) << ',' << diag.deepest_overlap << ',' << diag.floor_kicks << ','
       << diag.tc_elastic << ',' << scene.seed << ',' << build_commit() << ',' << '"' << machine_class() << '"';
   return {"panel,gamma,f_star,particles,box,cycles,wall_s,collisions_per_particle_per_cycle,lambda,lambda_star,"
-          "q2,q4,q6,contrast,pattern,period,layer_flight_period,c1,c2,c4,class_share,strongest_phase,settled,"
+          "q2,q4,q6,contrast,pattern,period,layer_flight_period,c1,c2,c4,peak_fraction,class_share,strongest_phase,settled,"
           "settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,floor_kicks,tc_elastic,seed,commit,machine",
           row.str()};
 }

@@ -9,8 +9,9 @@
 # index 1 of panel_c.field and panel d its index 0: the hexagons one drive cycle
 # apart. Each panel is titled with Gamma, f*, the measured lambda* = lambda/H,
 # the pattern class and the period (summary.csv columns gamma, f_star,
-# lambda_star, pattern, period; "not settled" if settled = no). Grey scale per
-# panel from its lowest (black) to its highest cell (white), over at least 1 D.
+# lambda_star, pattern, period; for a flat layer, which has no waves, its
+# flight's period, layer_flight_period; "not settled" if settled = no). Grey
+# scale per panel: its mean +- 2.5 standard deviations (below).
 # A panel whose field is missing is an empty frame titled "not run". Writes
 # out.png and out.pdf (pngcairo and pdfcairo; png if cairo is missing).
 
@@ -48,10 +49,12 @@ do for [i = 1:8] {
       found = 0
       stats summary using (strcol('panel') eq S ? (found = 1, G = column('gamma'), F = column('f_star'), \
             LS = column('lambda_star'), PAT = strcol('pattern'), PER = strcol('period'), \
-            SET = strcol('settled'), 0) : 0) nooutput
+            FLIGHT = strcol('layer_flight_period'), SET = strcol('settled'), 0) : 0) nooutput
       if (found) {
-        lam = (LS > 0 && LS < 1e6) ? sprintf("λ* = %.2f", LS) : "λ* —"
-        TITLE[i] = sprintf("(%s)  Γ = %.2f, f* = %.2f\n%s, %s, %s%s", L, G, F, lam, PAT, PER, \
+        lam = (LS > 0 && LS < 1e6 && PAT ne 'flat') ? sprintf("λ* = %.2f", LS) : "λ* —"
+        # A flat layer has no waves to follow: its period is its flight's.
+        per = PAT eq 'flat' ? sprintf("flight %s", FLIGHT) : PER
+        TITLE[i] = sprintf("(%s)  Γ = %.2f, f* = %.2f\n%s, %s, %s%s", L, G, F, lam, PAT, per, \
                            SET eq 'no' ? " (not settled)" : "")
       }
     }

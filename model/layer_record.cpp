@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 
@@ -151,6 +152,7 @@ void LayerRecord::write(H5File& f, const std::string& group) const {
   pattern_column("q4", [](const FieldSample& r) { return r.pattern.symmetry.q4; });
   pattern_column("q6", [](const FieldSample& r) { return r.pattern.symmetry.q6; });
   pattern_column("contrast", [](const FieldSample& r) { return r.pattern.contrast; });
+  pattern_column("peak_fraction", [](const FieldSample& r) { return r.pattern.peak_fraction; });
 
   const std::size_t k = kept_.size(), cells = static_cast<std::size_t>(cells_per_side_);
   std::vector<float> heights;
@@ -203,7 +205,11 @@ void LayerRecord::read(const H5File& f, std::int64_t next_sample, const std::str
   const auto field_sample = f.read_dataset<std::int64_t>(prefix + "patterns/sample").values;
   const auto ftime = doubles(prefix + "patterns/time"), lambda = doubles(prefix + "patterns/lambda"), q2 = doubles(prefix + "patterns/q2"),
              q4 = doubles(prefix + "patterns/q4"), q6 = doubles(prefix + "patterns/q6"), contrast = doubles(prefix + "patterns/contrast");
-  for (const auto* column : {&ftime, &lambda, &q2, &q4, &q6, &contrast})
+  // Records written before the peak fraction was measured lack it: not measured (NaN).
+  const auto peak_fraction = f.has(prefix + "patterns/peak_fraction")
+                                 ? doubles(prefix + "patterns/peak_fraction")
+                                 : std::vector<double>(field_sample.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const auto* column : {&ftime, &lambda, &q2, &q4, &q6, &contrast, &peak_fraction})
     same_length(column->size(), field_sample.size(), "patterns");
   fields_.clear();
   for (std::size_t i = 0; i < field_sample.size() && field_sample[i] < next_sample; ++i) {
@@ -213,6 +219,7 @@ void LayerRecord::read(const H5File& f, std::int64_t next_sample, const std::str
     r.pattern.wavelength.wavenumber = r.pattern.wavelength.found ? 2.0 * pi / lambda[i] : 0.0;
     r.pattern.symmetry = {q2[i], q4[i], q6[i]};
     r.pattern.contrast = contrast[i];
+    r.pattern.peak_fraction = peak_fraction[i];
     fields_.push_back(r);
   }
 

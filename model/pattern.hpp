@@ -43,6 +43,7 @@
 // Rule, with lambda the MEASURED wavelength (observables.wavelength), L = n a,
 // ideal = ideal_symmetry(lambda, n, a) and rho_m = Q_m / ideal_m:
 //   contrast < flat_contrast_threshold                          -> flat (as classify_pattern)
+//   peak_fraction < kMinPeakFraction (skipped if not measured)  -> flat (no wavelength)
 //   no wavelength found, or lambda > kMaxWavelengthFraction L   -> disordered (not calibrated)
 //   rho2 >= kStripesMinRho2                                     -> stripes
 //   rho4 >= kSquaresMinRho4                                     -> squares
@@ -134,6 +135,34 @@
 //   noisy ideals carry white noise only, not defects, curvature or domains; the
 //   thresholds are therefore a statement about these synthetic populations.
 //
+// Flat without a small contrast: kMinPeakFraction = 0.7. The contrast rule
+// assumes the roughness of a resting surface (~0.06 D); a layer thrown high
+// lands with a rough, dilute top, whose contrast is that of a pattern (0.5 -
+// 1 D) though it has no wavelength. What tells them apart is where the power
+// is: a pattern puts it in the annulus of its wavelength, a rough surface
+// spreads it over every shell (the peak power fraction F, spectrum.hpp).
+// Calibration, the second and third tables of `bench/pattern_calibration`
+// (defaults, with --rough 200): rough surfaces are white noise smoothed over a
+// correlation length l (the pipeline's own smoothing on top), 200 per l.
+//                         | noisy ideals and disordered rings, smallest F | rough surfaces, F median / p95 / largest
+//                         |   (every lambda / L row, 0.05 - 0.4 L)        | l = 0     0.5 D     1 D       1.5 D     2 D       3 D
+//   L = 100 D, n = 100    |   0.97                                        | .20/.31/.39 .23/.35/.39 .33/.44/.47 .46/.56/.65 .58/.67/.72 .77/.85/.87
+//   L = 40 D, n = 40      |   0.92 (lambda = 4 cells; 0.97 from 5.6)      | .64/.73/.81 .70/.79/.84 .84/.89/.93 .92/.95/.97 .96/.98/.99 .99/1.0/1.0
+// Reading it:
+//   - At L = 100 the threshold 0.7 lies above every rough surface correlated
+//     over up to 1.5 D (a sphere and a half; largest F 0.65) and above 95 % of
+//     those correlated over 2 D, and 0.27 below the smallest pattern. The room
+//     below the patterns is left for what the synthetic ones lack: the
+//     harmonics of a strongly nonlinear pattern, which take power outside the
+//     annulus.
+//   - Roughness correlated over 3 D and more looks like a disordered pattern
+//     of long wavelength at L = 100 (F median 0.77), and is mostly not called flat.
+//   - At L = 40 the annulus holds a large share of all the modes, so even white
+//     noise reaches F = 0.64 (median): the rule calls about half of such
+//     surfaces flat and the rest disordered. The quick preset cannot tell a
+//     rough flat layer from disorder; the paper preset can.
+//   Like the symmetry thresholds, fixed on synthetic fields, not on a run.
+//
 // temporal_correlations(fields at the same drive phase on cycles k, k+1, ...):
 //   C(a, b) = Pearson correlation over cells of a.heights and b.heights (0 if
 //   either field has zero variance), C_j = mean of C(field_i, field_{i+j}) over
@@ -159,6 +188,7 @@
 //   every cycle (f1 here) carries f/2 waves, and one landing every other cycle
 //   (f2 here) carries f/4 waves. Compare it with classify_temporal_response
 //   accordingly.
+#include <limits>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -187,6 +217,7 @@ inline constexpr double kHexagonsMinRho6 = 0.8;
 inline constexpr double kMaxWavelengthFraction = 0.4;          // lambda / L, every symmetry
 inline constexpr double kMaxHexagonWavelengthFraction = 0.32;  // lambda / L, hexagons
 inline constexpr int kIdealOrientationCount = 3;
+inline constexpr double kMinPeakFraction = 0.7;  // below: no wavelength, a rough surface (flat)
 
 inline constexpr double kStrongCorrelation = 0.5;
 inline constexpr double kWeakCorrelation = 0.2;
@@ -197,6 +228,9 @@ struct PatternObservables {
   DominantWavelength wavelength;
   SymmetryMeasures symmetry;
   double contrast = 0.0;  // in D
+  // peak_power_fraction at the dominant wavelength (0 if none was found);
+  // NaN = not measured (records written before it was), and the rule skips it.
+  double peak_fraction = std::numeric_limits<double>::quiet_NaN();
 };
 
 PatternObservables measure_pattern(const HeightField& field);

@@ -80,6 +80,15 @@ HeightField disordered_ring_field(double wavelength, int cells_per_side, double 
                     cells_per_side, cell_side, rng);
 }
 
+HeightField rough_surface_field(double correlation_length, int cells_per_side, double cell_side, Random& rng) {
+  if (!(correlation_length >= 0.0) || !(cell_side > 0.0) || cells_per_side < 1)
+    throw std::invalid_argument("rough_surface_field: correlation_length >= 0, cell_side > 0 and n >= 1 expected");
+  std::vector<double> grid(static_cast<std::size_t>(cells_per_side) * static_cast<std::size_t>(cells_per_side));
+  for (double& h : grid) h = gaussian(rng);
+  if (correlation_length > 0.0) grid = gaussian_smooth_reflecting(grid, cells_per_side, correlation_length / cell_side);
+  return height_field_from_grid(std::move(grid), cells_per_side, cell_side);
+}
+
 CalibratedField calibrate_field(const HeightField& field) {
   CalibratedField result;
   result.observables = measure_pattern(field);
@@ -114,6 +123,24 @@ double CalibrationPopulation::rho_quantile(int m, double q) const {
   std::sort(values.begin(), values.end());
   const double position = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
   return values[static_cast<std::size_t>(std::lround(position))];
+}
+
+double CalibrationPopulation::peak_fraction_quantile(double q) const {
+  std::vector<double> values;
+  for (const CalibratedField& f : fields) values.push_back(f.observables.peak_fraction);
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double position = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
+  return values[static_cast<std::size_t>(std::lround(position))];
+}
+
+CalibrationPopulation rough_surface_population(double correlation_length, int cells_per_side, double cell_side,
+                                               int fields, std::uint64_t seed) {
+  CalibrationPopulation population;
+  Random rng(stream_seed(seed, 0));
+  for (int i = 0; i < fields; ++i)
+    population.fields.push_back(calibrate_field(rough_surface_field(correlation_length, cells_per_side, cell_side, rng)));
+  return population;
 }
 
 CalibrationRow calibration_row(double wavelength_fraction, int cells_per_side, double cell_side, int fields_per_pattern,

@@ -18,6 +18,11 @@
 //   disordered ring (the recipe of tests/test_observables.cpp): N uniform in
 //     {12, ..., 48} plane waves, directions and phases uniform in [0, 2 pi),
 //     amplitude sqrt(2 / N) each (the sum has rms 1), plus the same white noise 0.2.
+//   rough surface (no pattern: a layer's free surface rough on the grain scale):
+//     white Gaussian noise of std 1 per cell, smoothed by a Gaussian of
+//     correlation_length (in D; 0: white) with reflecting walls, then through
+//     height_field_from_grid like the others. Only scale-free measures (the
+//     peak power fraction, Q_m) are read from it; its contrast is arbitrary.
 // Random numbers: granular::Random (bits independent of the standard library),
 // Gaussian by Box-Muller; each population of a row has its own stream, seeded
 // from the row's seed and the population, so that counts do not shift each other.
@@ -43,6 +48,8 @@ HeightField noisy_ideal_field(Pattern pattern, double wavelength, int cells_per_
 HeightField disordered_ring_field(double wavelength, int cells_per_side, double cell_side, Random& rng,
                                   double wavelength_jitter = kCalibrationWavelengthJitter);
 
+HeightField rough_surface_field(double correlation_length, int cells_per_side, double cell_side, Random& rng);
+
 struct CalibratedField {
   PatternObservables observables;
   SymmetryMeasures ideal;  // ideal_symmetry at the measured wavelength
@@ -60,6 +67,7 @@ struct CalibrationPopulation {
   double fraction_passing(int m, double threshold) const;
   double rho_quantile(int m, double q) const;  // q in [0, 1]; nearest rank
   double rho_min(int m) const { return rho_quantile(m, 0.0); }
+  double peak_fraction_quantile(double q) const;  // of observables.peak_fraction; nearest rank
 };
 
 struct CalibrationRow {
@@ -74,5 +82,9 @@ struct CalibrationRow {
 CalibrationRow calibration_row(double wavelength_fraction, int cells_per_side, double cell_side, int fields_per_pattern,
                                int disordered_fields, std::uint64_t seed,
                                double wavelength_jitter = kCalibrationWavelengthJitter);
+
+// Rough surfaces of one correlation length (the recipe above), each field calibrated like the rows'.
+CalibrationPopulation rough_surface_population(double correlation_length, int cells_per_side, double cell_side,
+                                               int fields, std::uint64_t seed);
 
 }  // namespace granular

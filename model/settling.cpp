@@ -120,7 +120,7 @@ WindowSummary summarize_window(std::span<const CycleState> states, std::size_t f
   w.cycles = static_cast<std::int64_t>(count);
   std::array<std::size_t, 5> votes{};
   std::vector<double> landings;
-  double found = 0.0;
+  double found = 0.0, measured = 0.0;
   for (std::size_t i = first; i < first + count; ++i) {
     const CycleState& c = states[i];
     ++votes[static_cast<std::size_t>(c.pattern_class)];
@@ -132,6 +132,10 @@ WindowSummary summarize_window(std::span<const CycleState> states, std::size_t f
     w.q4 += c.pattern.symmetry.q4;
     w.q6 += c.pattern.symmetry.q6;
     w.contrast += c.pattern.contrast;
+    if (std::isfinite(c.pattern.peak_fraction)) {
+      w.peak_fraction += c.pattern.peak_fraction;
+      measured += 1.0;
+    }
     w.contacts_per_particle_per_cycle += c.contacts_per_particle;
     landings.insert(landings.end(), c.landings.begin(), c.landings.end());
   }
@@ -146,6 +150,7 @@ WindowSummary summarize_window(std::span<const CycleState> states, std::size_t f
   w.q4 /= n;
   w.q6 /= n;
   w.contrast /= n;
+  w.peak_fraction = measured > 0.0 ? w.peak_fraction / measured : std::numeric_limits<double>::quiet_NaN();
   w.contacts_per_particle_per_cycle /= n;
   w.layer_flight = response_from_landings(landings, static_cast<double>(w.first_cycle),
                                           static_cast<double>(states[first + count - 1].cycle + 1));

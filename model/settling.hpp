@@ -83,6 +83,7 @@ struct WindowSummary {
   Pattern pattern_class = Pattern::disordered;  // the most frequent (ties: the earlier in Pattern's order)
   double class_share = 0.0;
   double wavelength = 0.0, q2 = 0.0, q4 = 0.0, q6 = 0.0, contrast = 0.0;  // means
+  double peak_fraction = 0.0;  // mean over the cycles where it was measured (NaN if none)
   double contacts_per_particle_per_cycle = 0.0;
   Response layer_flight = Response::unknown;  // from the landings in the window (rule 4 above): they
                                               // repeat every cycle (f1), every 2 (f2) or every 4 (f4)

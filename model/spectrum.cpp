@@ -165,6 +165,22 @@ SymmetryMeasures symmetry_measures(const PowerSpectrum& spectrum, double peak_wa
   return q;
 }
 
+double peak_power_fraction(const PowerSpectrum& spectrum, double peak_wavenumber) {
+  const int n = spectrum.cells_per_side;
+  const double centre = peak_wavenumber / spectrum.bin_spacing();
+  const double lowest_resolved = kFirstResolvedShell - 0.5;
+  double inside = 0.0, resolved = 0.0;
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix) {
+      const double m = radial_bin(spectrum, ix, iy);
+      if (m < lowest_resolved || std::lround(m) > n / 2) continue;
+      const double p = spectrum.power[static_cast<std::size_t>(iy * n + ix)];
+      resolved += p;
+      if (std::abs(m - centre) <= kPeakRegionHalfWidthBins) inside += p;
+    }
+  return resolved > 0.0 ? inside / resolved : 0.0;
+}
+
 double contrast(const HeightField& field) {
   if (field.heights.empty()) return 0.0;
   double mean = 0.0;

@@ -56,6 +56,18 @@
 //   and of stripes 0.5 at L/3;
 //   so symmetry is reliable for lambda <= L/4.
 //
+// peak_power_fraction: the share of the resolved power (modes with
+//   |m| >= kFirstResolvedShell - 1/2 and round(|m|) <= n/2, the modes of the
+//   shells and of the refinement) that lies in the dominant annulus
+//   | |m| - c | <= kPeakRegionHalfWidthBins, c = peak_wavenumber / dk: the
+//   annulus the wavelength is refined over. It says whether the field has a
+//   wavelength at all. A pattern puts nearly all its power there (an ideal
+//   stripe: 1; the harmonics of a strongly nonlinear pattern take a little);
+//   a surface rough on the grain scale spreads its power over every shell, so
+//   the annulus holds about its share of the modes, weighted by the spectrum's
+//   fall with |k| (the synthetic table in pattern_calibration.hpp). 0 if the
+//   resolved modes hold no power.
+//
 // contrast: standard deviation of HeightField::heights (smoothed, mean removed), in D.
 #include <vector>
 
@@ -101,6 +113,8 @@ DominantWavelength dominant_wavelength(const PowerSpectrum& spectrum);
 // All zero if the band holds no power.
 SymmetryMeasures symmetry_measures(const PowerSpectrum& spectrum, double peak_wavenumber,
                                    double band_half_width_bins = kSymmetryBandHalfWidthBins);
+
+double peak_power_fraction(const PowerSpectrum& spectrum, double peak_wavenumber);
 
 double contrast(const HeightField& field);
 

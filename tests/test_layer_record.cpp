@@ -2,7 +2,9 @@
 // keeps, and that a run stopped and resumed from its checkpoint records
 // exactly what the uninterrupted run records.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "model/flight.hpp"
@@ -125,7 +127,8 @@ bool same_record(const LayerRecord& a, const LayerRecord& b) {
     const PatternObservables &p = f.pattern, &q = g.pattern;
     if (f.sample != g.sample || f.time != g.time || p.wavelength.wavelength != q.wavelength.wavelength ||
         p.wavelength.found != q.wavelength.found || p.contrast != q.contrast || p.symmetry.q2 != q.symmetry.q2 ||
-        p.symmetry.q4 != q.symmetry.q4 || p.symmetry.q6 != q.symmetry.q6)
+        p.symmetry.q4 != q.symmetry.q4 || p.symmetry.q6 != q.symmetry.q6 ||
+        std::memcmp(&p.peak_fraction, &q.peak_fraction, sizeof(double)) != 0)
       return false;
   }
   for (std::size_t i = 0; i < a.kept().size(); ++i)
@@ -160,6 +163,30 @@ TEST(LayerRecord, RefusesARecordOfAnotherLayoutOrEndingElsewhere) {
   LayerRecord same(s.samples_per_cycle, 2, 2);
   EXPECT_THROW(same.read(cp, 30), std::runtime_error);  // the record ends at sample 16
   EXPECT_NO_THROW(same.read(cp, 17));
+}
+
+TEST(LayerRecord, ARecordWrittenBeforeThePeakFractionWasMeasuredReadsItAsNotMeasured) {
+  TempFolder tmp;
+  const Scene s = record_scene(2);
+  const Recorded run = run_recorded(s, tmp.str("run"), false);
+  ASSERT_FALSE(run.record.fields().empty());
+  for (const FieldSample& f : run.record.fields()) {
+    EXPECT_GE(f.pattern.peak_fraction, 0.0);
+    EXPECT_LE(f.pattern.peak_fraction, 1.0);
+  }
+  // The same checkpoint with the dataset removed, as an older build wrote it.
+  const std::string path = checkpoint_path(tmp.str("run"));
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  ASSERT_GE(H5Ldelete(file, "/layer/patterns/peak_fraction", H5P_DEFAULT), 0);
+  H5Fclose(file);
+  LayerRecord old(s.samples_per_cycle, 2, 2);
+  old.read(H5File::open_read(path), 17);
+  ASSERT_EQ(old.fields().size(), run.record.fields().size());
+  for (std::size_t i = 0; i < old.fields().size(); ++i) {
+    EXPECT_TRUE(std::isnan(old.fields()[i].pattern.peak_fraction));
+    EXPECT_EQ(old.fields()[i].pattern.contrast, run.record.fields()[i].pattern.contrast);
+  }
 }
 
 TEST(LayerRecord, OpenRefusesACheckpointWithoutARecordAndASamplingWithout32Phases) {

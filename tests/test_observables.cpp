@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <utility>
@@ -153,6 +154,83 @@ TEST(Spectrum, ExactlyFlatFieldHasNoDominantWavelength) {
   EXPECT_FALSE(result.found);
   EXPECT_TRUE(std::isinf(result.wavelength));
   EXPECT_EQ(classify_pattern(measure_pattern(field)), Pattern::flat);
+}
+
+TEST(PeakPowerFraction, HandPlacedModesGiveTheAnnulusShareOfTheResolvedPower) {
+  // n = 16, L = 16: power 1 at |m| = 3 (two modes), 1 at |m| = 7 (two), and
+  // power that must not count: |m| = 1 (below the resolved shells) and the
+  // corner |m| = 8 sqrt 2 (beyond n / 2).
+  PowerSpectrum spectrum;
+  spectrum.cells_per_side = 16;
+  spectrum.box_side = 16.0;
+  spectrum.power.assign(256, 0.0);
+  const auto at = [&](int mx, int my) -> double& { return spectrum.power[((my + 16) % 16) * 16 + (mx + 16) % 16]; };
+  at(3, 0) = at(-3, 0) = 0.5;
+  at(0, 7) = at(0, -7) = 0.5;
+  at(1, 0) = 40.0;
+  at(8, 8) = 40.0;
+  const double dk = spectrum.bin_spacing();
+  EXPECT_DOUBLE_EQ(peak_power_fraction(spectrum, 3.0 * dk), 0.5);
+  EXPECT_DOUBLE_EQ(peak_power_fraction(spectrum, 6.0 * dk), 0.5);  // |m| = 7 only: 6 - 3 > 2.5
+  EXPECT_DOUBLE_EQ(peak_power_fraction(spectrum, 5.0 * dk), 1.0);  // both within 2.5 bins
+  spectrum.power.assign(256, 0.0);
+  EXPECT_EQ(peak_power_fraction(spectrum, 3.0 * dk), 0.0);  // no resolved power
+}
+
+TEST(PeakPowerFraction, NoisyPatternsPutNearlyAllTheirPowerInTheAnnulus) {
+  for (double wavelength : {9.3, 13.7, 21.1}) {
+    const PatternObservables stripes = measure_pattern(plane_wave_field(100.0, wavelength, {17.0}, {}, 1.0, 0.2, 81));
+    const PatternObservables squares =
+        measure_pattern(plane_wave_field(100.0, wavelength, {17.0, 107.0}, {0.4, 1.1}, 1.0, 0.2, 82));
+    EXPECT_GT(stripes.peak_fraction, 0.95) << wavelength;
+    EXPECT_GT(squares.peak_fraction, 0.95) << wavelength;
+  }
+}
+
+TEST(PeakPowerFraction, WhiteNoiseGivesTheAnnulusShareOfTheModes) {
+  // Unsmoothed white noise under the Hann window has the same expected power in
+  // every mode, so the fraction in an annulus chosen beforehand (|m| = 10 +- 2.5)
+  // is its share of the resolved modes, counted here independently; each mode's
+  // power is exponential, so the mean over 16 fields (about 16 x 300 modes in
+  // the annulus) is within 5 % of it. At the field's own peak the fraction is
+  // larger: the peak is where the noise happens to be strongest (about 1.2
+  // times here), which is why the threshold comes from synthetic populations.
+  const int n = 100;
+  std::mt19937_64 rng(91);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  double measured = 0.0, expected = 0.0;
+  for (int f = 0; f < 16; ++f) {
+    std::vector<double> grid(static_cast<std::size_t>(n * n));
+    for (double& h : grid) h = gauss(rng);
+    const PowerSpectrum spectrum = power_spectrum(height_field_from_grid(std::move(grid), n, 1.0, 0.0));
+    const double centre = 10.0;
+    int inside = 0, resolved = 0;
+    for (int my = -n / 2; my < n / 2; ++my)
+      for (int mx = -n / 2; mx < n / 2; ++mx) {
+        const double m = std::hypot(mx, my);
+        if (m < 1.5 || std::lround(m) > n / 2) continue;
+        ++resolved;
+        if (std::abs(m - centre) <= kPeakRegionHalfWidthBins) ++inside;
+      }
+    measured += peak_power_fraction(spectrum, centre * spectrum.bin_spacing());
+    expected += static_cast<double>(inside) / resolved;
+  }
+  EXPECT_NEAR(measured / expected, 1.0, 0.05);
+  EXPECT_LT(measured / 16, 0.1);
+}
+
+TEST(Pattern, RoughSurfaceWithoutAWavelengthIsFlatWhateverItsContrast) {
+  // White noise of 1 D per cell, smoothed like a layer: contrast ~0.3 D, far
+  // above the contrast threshold, but no wavelength (peak fraction ~0.2).
+  const PatternObservables observed = measure_pattern(plane_wave_field(100.0, 10.0, {}, {}, 0.0, 1.0, 93));
+  EXPECT_GT(observed.contrast, 2 * kFlatContrastThresholdD);
+  EXPECT_LT(observed.peak_fraction, kMinPeakFraction);
+  EXPECT_EQ(classify_pattern_at(observed, 100, 1.0), Pattern::flat);
+  // The same measures without a peak fraction (a record from before it was
+  // measured) are not called flat by it.
+  PatternObservables unmeasured = observed;
+  unmeasured.peak_fraction = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(classify_pattern_at(unmeasured, 100, 1.0), Pattern::flat);
 }
 
 TEST(Pattern, FlatNoisyLayerIsFlat) {

@@ -5,6 +5,7 @@
 // false-positive test below reruns its recipe on fewer fields.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -168,6 +169,35 @@ TEST(ClassifyPatternAt, FlatFieldsAreFlatByTheSameRuleAsClassifyPattern) {
   EXPECT_GT(weak.contrast, kFlatContrastThresholdD);
   EXPECT_EQ(classify_pattern_at(weak, 100, 1.0), Pattern::stripes);
   EXPECT_EQ(classify_pattern_at(weak, 100, 1.0, 1.0), Pattern::flat);
+}
+
+TEST(ClassifyPatternAt, RoughSurfacesWithoutAWavelengthAreFlatAtThePaperBoxWhateverTheirContrast) {
+  // The rough-surface recipe of bench/pattern_calibration on fewer fields: at
+  // L = 100, every surface correlated over up to 1.5 D is flat (the table's
+  // largest F is 0.65), and at 2 D at least 90 % (95th percentile 0.67). The
+  // contrast rule is switched off (threshold 0), so the peak fraction decides
+  // whatever the roughness's amplitude.
+  const auto flat_by_peak_fraction = [](const CalibrationPopulation& p) {
+    return std::count_if(p.fields.begin(), p.fields.end(), [](const CalibratedField& f) {
+      return classify_pattern_at(f.observables, 100, 1.0, 0.0) == Pattern::flat;
+    });
+  };
+  std::uint64_t seed = 7000;
+  for (double length : {0.0, 1.0, 1.5, 2.0}) {
+    const CalibrationPopulation rough = rough_surface_population(length, 100, 1.0, 40, seed++);
+    SCOPED_TRACE(testing::Message() << "correlation length " << length);
+    if (length <= 1.5) EXPECT_EQ(flat_by_peak_fraction(rough), 40);
+    else EXPECT_GE(flat_by_peak_fraction(rough), 36);
+  }
+  // Correlated over 3 D, roughness has a wavelength of its own (median F 0.77):
+  // mostly not flat.
+  EXPECT_LE(flat_by_peak_fraction(rough_surface_population(3.0, 100, 1.0, 40, seed++)), 12);
+  // Noisy ideal patterns and disordered rings are never flat by it, at either box.
+  for (int n : {100, 40}) {
+    const CalibrationRow row = calibration_row(0.25, n, 1.0, 10, 30, seed++);
+    for (const CalibrationPopulation* p : {&row.stripes, &row.squares, &row.hexagons, &row.disordered})
+      EXPECT_GT(p->peak_fraction_quantile(0.0), kMinPeakFraction + 0.2) << "n " << n;
+  }
 }
 
 TEST(ClassifyPatternAt, WavelengthsBeyondTheCalibratedRangeAreDisordered) {
