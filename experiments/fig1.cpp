@@ -4,6 +4,7 @@
 //
 //   fig1 run PANEL [--preset paper|quick]   one panel: a, b, c (c and d), e, f, g, h
 //   fig1 analyse PANEL [--preset ...]       its outputs from the latest checkpoint, without running
+//   fig1 spectrum PANEL [--preset ...]      the spectrum of its latest fields (panel_PANEL.h5)
 //   fig1 table [--preset paper|quick]       summary.csv from the panels done
 //
 // Presets: paper reads configs/scene_PANEL.toml (P = 60000, L = 100 D) and
@@ -14,7 +15,7 @@
 //                        snapshot.h5 + snapshot.xdmf (the spheres at the end of the latest chunk, for ParaView)
 //   panel_PANEL.h5       height fields of the last cycles at the 32 field phases (deflate)
 //   panel_PANEL.field    the field at the strongest phase, last cycle and the one before (gnuplot matrices)
-//   panel_PANEL.states.csv  the state of every cycle (strongest phase, class, lambda, Q, contrast)
+//   panel_PANEL.states.csv  the state of every cycle (strongest phase, class, lambda, Q, contrast, peak fraction)
 //   panel_PANEL.trace.csv   plate and layer bottom at every sample of the last cycles (Figure 4)
 //   panel_PANEL.row.csv     the panel's row of summary.csv
 //   panel_PANEL.provenance  one line per session: command, commit, machine, cycles, wall time
@@ -28,6 +29,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -40,6 +43,7 @@
 #include "model/scene_file.hpp"
 #include "model/settling.hpp"
 #include "model/snapshot.hpp"
+#include "model/spectrum.hpp"
 
 using namespace granular;
 
@@ -319,6 +323,76 @@ int table(const Preset& p) {
   return 0;
 }
 
+// What the spectrum of a panel's latest fields (panel_PANEL.h5) says: per
+// complete cycle, at its field phase of largest contrast, the contrast, wavelength,
+// peak power fraction, Q and class; and the radial spectrum of the last
+// cycle's field, each shell's mean power over the mean of the resolved shells
+// (spectrum.hpp), to stdout and to panel_PANEL.spectrum.csv.
+int spectrum(const std::string& panel, const Preset& p) {
+  const std::string stem = join(p.out_dir, "panel_" + panel);
+  const H5File f = H5File::open_read(stem + ".h5");
+  const ShapedArray<float> heights = f.read_dataset<float>("/heights");
+  const std::vector<std::int64_t> samples = f.read_dataset<std::int64_t>("/sample").values;
+  const auto S = f.read_attribute<std::int64_t>("/", "samples_per_cycle");
+  const auto stride = f.read_attribute<std::int64_t>("/", "field_stride");
+  const double cell_side = f.read_attribute<double>("/", "cell_side");
+  if (heights.shape.size() != 3 || heights.shape[0] != samples.size() || heights.shape[1] != heights.shape[2])
+    throw std::runtime_error(stem + ".h5: /heights is not one n x n field per sample");
+  const int n = static_cast<int>(heights.shape[1]);
+  const std::size_t cells = heights.shape[1] * heights.shape[2];
+  const auto field = [&](std::size_t k) {
+    HeightField h;
+    h.cells_per_side = n;
+    h.cell_side = cell_side;
+    h.heights.assign(heights.values.begin() + static_cast<std::ptrdiff_t>(k * cells),
+                     heights.values.begin() + static_cast<std::ptrdiff_t>((k + 1) * cells));
+    return h;
+  };
+  std::printf("panel %s (%s): each cycle's field of largest contrast\n", panel.c_str(), (stem + ".h5").c_str());
+  std::printf("cycle phase contrast_D lambda_D peak_fraction   q2   q4   q6 class\n");
+  std::size_t last_best = 0;
+  for (std::size_t first = 0; first < samples.size();) {
+    const std::int64_t cycle = (samples[first] - 1) / S;  // cycle k holds samples kS + 1 .. (k + 1) S
+    std::size_t end = first, best = first;
+    double best_contrast = -1.0;
+    for (; end < samples.size() && (samples[end] - 1) / S == cycle; ++end)
+      if (const double c = contrast(field(end)); c > best_contrast) {
+        best_contrast = c;
+        best = end;
+      }
+    if (static_cast<std::int64_t>(end - first) < S / stride) {  // a cycle the file holds only part of
+      first = end;
+      continue;
+    }
+    const PatternObservables o = measure_pattern(field(best));
+    std::printf("%5lld %5lld %10.3f %8.2f %13.3f %.2f %.2f %.2f %s\n", static_cast<long long>(cycle),
+                static_cast<long long>((samples[best] % S) / stride), o.contrast,
+                o.wavelength.wavelength, o.peak_fraction, o.symmetry.q2, o.symmetry.q4, o.symmetry.q6,
+                std::string(to_string(classify_pattern_at(o, n, cell_side))).c_str());
+    last_best = best;
+    first = end;
+  }
+  const PowerSpectrum power = power_spectrum(field(last_best));
+  const std::vector<double> shells = radial_average(power);
+  double resolved_mean = 0.0;
+  for (std::size_t s = kFirstResolvedShell; s < shells.size(); ++s) resolved_mean += shells[s];
+  resolved_mean /= static_cast<double>(shells.size() - kFirstResolvedShell);
+  std::ostringstream csv;
+  csv << "# panel " << panel << ": radial spectrum of the last cycle's field of largest contrast; power is each "
+      << "shell's mean over the mean of shells " << kFirstResolvedShell << " .. " << shells.size() - 1 << "\n"
+      << "shell,wavenumber,wavelength,relative_power\n";
+  std::printf("radial spectrum of the last of these (shell: mean power / mean over the resolved shells)\n");
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    const double k = static_cast<double>(s) * power.bin_spacing(), relative = shells[s] / resolved_mean;
+    csv << s << ',' << k << ',' << (s ? 2.0 * std::numbers::pi / k : std::numeric_limits<double>::infinity()) << ','
+        << relative << '\n';
+    if (s < 16) std::printf("%zu:%.2f%s", s, relative, s + 1 < 16 ? " " : "\n");
+  }
+  write_text_atomically(stem + ".spectrum.csv", csv.str());
+  std::printf("%s.spectrum.csv written\n", stem.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -331,6 +405,9 @@ int main(int argc, char** argv) {
   auto* analyse_cmd = app.add_subcommand("analyse", "write one panel's outputs from its latest checkpoint, without running it");
   analyse_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
   analyse_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
+  auto* spectrum_cmd = app.add_subcommand("spectrum", "the spectrum of one panel's latest fields (panel_PANEL.h5)");
+  spectrum_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
+  spectrum_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
   auto* table_cmd = app.add_subcommand("table", "write summary.csv from the panels run so far");
   table_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
   CLI11_PARSE(app, argc, argv);
@@ -338,6 +415,7 @@ int main(int argc, char** argv) {
     const Preset p = preset(preset_name);
     std::filesystem::create_directories(p.out_dir);
     if (*table_cmd) return table(p);
+    if (*spectrum_cmd) return spectrum(panel, p);
     std::string command = "fig1";
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
     return run_panel(panel, p, command, !*analyse_cmd);
