@@ -13,7 +13,8 @@
 // pattern, and Figure 1 has none). A second table per box gives the peak power
 // fraction F (spectrum.hpp) of the same fields, and of --rough rough surfaces
 // (no pattern) for each correlation length of --lengths: whether a field has a
-// wavelength at all.
+// wavelength at all; a third, how often the rule calls flat a pattern laid on a
+// rough surface, by the ratio of their contrasts.
 //
 //   pattern_calibration [--sizes 100 40] [--fields 100] [--disordered 600] [--seed 1]
 //                       [--fractions 0.05 0.1 ... 0.4] [--jitter 0.05]
@@ -23,6 +24,7 @@
 // defaults on one core.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -84,16 +86,19 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       rows.push_back(row);
     }
-    std::printf("# peak power fraction F: smallest of each noisy ideal family; disordered rings: 5th percentile, smallest\n");
+    std::printf("# peak power fraction F: smallest of each noisy ideal family; "
+                "disordered rings: 5th percentile, smallest\n");
     std::printf("# lam/L   lam | noisy min F  s    q    h | disord. p05  min\n");
     for (const CalibrationRow& row : rows)
       std::printf("  %5.2f %5.1f |            %.2f %.2f %.2f |         %.2f %.2f\n", row.wavelength_fraction,
                   row.wavelength(), row.stripes.peak_fraction_quantile(0.0), row.squares.peak_fraction_quantile(0.0),
                   row.hexagons.peak_fraction_quantile(0.0), row.disordered.peak_fraction_quantile(0.05),
                   row.disordered.peak_fraction_quantile(0.0));
-    std::printf("# rough surfaces (%d per length): F median, 95th percentile, largest; %% with a wavelength <= %.2f L\n",
+    std::printf("# rough surfaces (%d per length): F median, 95th percentile, largest; "
+                "%% with a wavelength <= %.2f L\n",
                 rough, kMaxWavelengthFraction);
-    std::printf("# length D | F median  p95  max | lam <= %.2f L %%\n", kMaxWavelengthFraction);
+    std::printf("# length D | F median  p95  max | lam <= %.2f L %% | F < %.2f %%\n", kMaxWavelengthFraction,
+                kMinPeakFraction);
     int length_index = 0;
     for (double length : lengths) {
       const CalibrationPopulation p = rough_surface_population(
@@ -101,9 +106,36 @@ int main(int argc, char** argv) {
       const auto resolved = std::count_if(p.fields.begin(), p.fields.end(), [&](const CalibratedField& f) {
         return f.observables.wavelength.found && f.observables.wavelength.wavelength <= kMaxWavelengthFraction * n;
       });
-      std::printf("  %8.2f |     %.2f %.2f %.2f |         %5.1f\n", length, p.peak_fraction_quantile(0.5),
-                  p.peak_fraction_quantile(0.95), p.peak_fraction_quantile(1.0),
-                  100.0 * static_cast<double>(resolved) / static_cast<double>(p.fields.size()));
+      // Their contrast is arbitrary, so the F clause alone, not the whole rule.
+      const auto without_wavelength = std::count_if(p.fields.begin(), p.fields.end(), [](const CalibratedField& f) {
+        return f.observables.peak_fraction < kMinPeakFraction;
+      });
+      std::printf("  %8.2f |     %.2f %.2f %.2f |         %5.1f |   %5.1f\n", length,
+                  p.peak_fraction_quantile(0.5), p.peak_fraction_quantile(0.95), p.peak_fraction_quantile(1.0),
+                  100.0 * static_cast<double>(resolved) / static_cast<double>(p.fields.size()),
+                  100.0 * static_cast<double>(without_wavelength) / static_cast<double>(p.fields.size()));
+      std::fflush(stdout);
+    }
+    // Patterns under a rough top: the weakest still found.
+    constexpr double kRoughTopLength = 1.0;  // D
+    const std::vector<double> ratios{0.5, 0.7, 1.0, 1.5, 2.0}, fractions{0.14, 0.27, 0.34};
+    std::printf("# patterns on a rough surface (l = %.1f D), %d each of stripes, squares, hexagons per cell:"
+                " %% called flat\n# contrast ratio |", kRoughTopLength, rough / 10);
+    for (double fraction : fractions) std::printf(" lam/L %.2f |", fraction);
+    std::printf("\n");
+    for (double ratio : ratios) {
+      std::printf("  %14.1f |", ratio);
+      for (double fraction : fractions) {
+        Random rng(seed * 1000 + static_cast<std::uint64_t>(n) * 100 + 80 +
+                   static_cast<std::uint64_t>(std::lround(ratio * 10 + fraction * 1000)));
+        int flat = 0, total = 0;
+        for (Pattern pattern : {Pattern::stripes, Pattern::squares, Pattern::hexagons})
+          for (int i = 0; i < rough / 10; ++i, ++total)
+            flat += calibrate_field(pattern_on_rough_surface(pattern, fraction * n, ratio, kRoughTopLength, n, 1.0,
+                                                             rng)).classified == Pattern::flat;
+        std::printf("      %5.1f |", 100.0 * flat / total);
+      }
+      std::printf("\n");
       std::fflush(stdout);
     }
   }

@@ -190,8 +190,8 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
       << (cycles > 0 ? wall / cycles : 0.0) << ',' << diag.deepest_overlap << ',' << diag.floor_kicks << ','
       << diag.tc_elastic << ',' << scene.seed << ',' << build_commit() << ',' << '"' << machine_class() << '"';
   return {"panel,gamma,f_star,particles,box,cycles,wall_s,collisions_per_particle_per_cycle,lambda,lambda_star,"
-          "q2,q4,q6,contrast,pattern,period,layer_flight_period,c1,c2,c4,peak_fraction,class_share,strongest_phase,settled,"
-          "settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,floor_kicks,tc_elastic,seed,commit,machine",
+          "q2,q4,q6,contrast,pattern,period,layer_flight_period,c1,c2,c4,peak_fraction,class_share,strongest_phase,"
+          "settled,settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,floor_kicks,tc_elastic,seed,commit,machine",
           row.str()};
 }
 
@@ -350,7 +350,7 @@ int spectrum(const std::string& panel, const Preset& p) {
   };
   std::printf("panel %s (%s): each cycle's field of largest contrast\n", panel.c_str(), (stem + ".h5").c_str());
   std::printf("cycle phase contrast_D lambda_D peak_fraction   q2   q4   q6 class\n");
-  std::size_t last_best = 0;
+  std::optional<std::size_t> last_best;  // the last complete cycle's field of largest contrast
   for (std::size_t first = 0; first < samples.size();) {
     const std::int64_t cycle = (samples[first] - 1) / S;  // cycle k holds samples kS + 1 .. (k + 1) S
     std::size_t end = first, best = first;
@@ -372,7 +372,8 @@ int spectrum(const std::string& panel, const Preset& p) {
     last_best = best;
     first = end;
   }
-  const PowerSpectrum power = power_spectrum(field(last_best));
+  if (!last_best) throw std::runtime_error(stem + ".h5 holds no complete cycle of fields");
+  const PowerSpectrum power = power_spectrum(field(*last_best));
   const std::vector<double> shells = radial_average(power);
   double resolved_mean = 0.0;
   for (std::size_t s = kFirstResolvedShell; s < shells.size(); ++s) resolved_mean += shells[s];

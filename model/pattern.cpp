@@ -38,8 +38,6 @@ PatternObservables measure_pattern(const HeightField& field) {
   if (observables.wavelength.found) {
     observables.symmetry = symmetry_measures(spectrum, observables.wavelength.wavenumber);
     observables.peak_fraction = peak_power_fraction(spectrum, observables.wavelength.wavenumber);
-  } else {
-    observables.peak_fraction = 0.0;
   }
   observables.contrast = contrast(field);
   return observables;
@@ -124,7 +122,7 @@ namespace {
 std::optional<Pattern> classify_without_ideal(const PatternObservables& observables, double box_side,
                                               double flat_contrast_threshold) {
   if (observables.contrast < flat_contrast_threshold) return Pattern::flat;
-  if (observables.peak_fraction < kMinPeakFraction) return Pattern::flat;  // false for NaN: not measured
+  if (observables.peak_fraction < kMinPeakFraction) return Pattern::flat;  // false for NaN: not measured, or no peak
   if (!observables.wavelength.found || !(box_side > 0.0)) return Pattern::disordered;
   if (!(observables.wavelength.wavelength <= kMaxWavelengthFraction * box_side)) return Pattern::disordered;
   return std::nullopt;

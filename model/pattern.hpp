@@ -138,29 +138,51 @@
 // Flat without a small contrast: kMinPeakFraction = 0.7. The contrast rule
 // assumes the roughness of a resting surface (~0.06 D); a layer thrown high
 // lands with a rough, dilute top, whose contrast is that of a pattern (0.5 -
-// 1 D) though it has no wavelength. What tells them apart is where the power
-// is: a pattern puts it in the annulus of its wavelength, a rough surface
-// spreads it over every shell (the peak power fraction F, spectrum.hpp).
-// Calibration, the second and third tables of `bench/pattern_calibration`
-// (defaults, with --rough 200): rough surfaces are white noise smoothed over a
-// correlation length l (the pipeline's own smoothing on top), 200 per l.
-//                         | noisy ideals and disordered rings, smallest F | rough surfaces, F median / p95 / largest
-//                         |   (every lambda / L row, 0.05 - 0.4 L)        | l = 0     0.5 D     1 D       1.5 D     2 D       3 D
-//   L = 100 D, n = 100    |   0.97                                        | .20/.31/.39 .23/.35/.39 .33/.44/.47 .46/.56/.65 .58/.67/.72 .77/.85/.87
-//   L = 40 D, n = 40      |   0.92 (lambda = 4 cells; 0.97 from 5.6)      | .64/.73/.81 .70/.79/.84 .84/.89/.93 .92/.95/.97 .96/.98/.99 .99/1.0/1.0
+// 1 D) though it has no wavelength. (This clause was added after Figure 1(e),
+// which the paper calls flat, was read as disordered by the contrast rule
+// alone; its threshold comes from the synthetic fields below, not from e.)
+// What tells them apart is where the power is: a pattern puts it in the
+// annulus of its wavelength, a rough surface spreads it over every shell (the
+// peak power fraction F, spectrum.hpp). Calibration: the last three tables of
+// `bench/pattern_calibration --rough 200` (defaults otherwise). Rough surfaces
+// are white noise smoothed over a correlation length l (the pipeline's own
+// smoothing on top), 200 per l; "F < 0.7" is the share the clause calls flat.
+//   Noisy ideals and disordered rings (every lambda / L row, 0.05 - 0.4 L):
+//   smallest F 0.97 at L = 100; 0.92 at L = 40 (0.97 from lambda = 5.6 D).
+//   Rough surfaces, l in D:      0            0.5          1            1.5          2            3
+//     L = 100: F med/p95/max   .20/.31/.39  .23/.35/.39  .33/.44/.47  .46/.56/.65  .58/.67/.72  .77/.85/.87
+//              % with F < 0.7   100          100          100          100          99.5         13.5
+//     L = 40:  F med/p95/max   .64/.73/.81  .70/.79/.84  .84/.89/.93  .92/.95/.97  .96/.98/.99  .99/1.0/1.0
+//              % with F < 0.7   84.5         49           1.5          0            0            0
+// Patterns under a rough top (noisy ideal stripes, squares and hexagons, 20 of
+// each, on a rough surface of l = 1 D, the pattern's contrast r times the
+// surface's): % called flat.
+//   r             0.5    0.7    1.0    1.5    2.0
+//   L = 100, lambda/L 0.14 / 0.27 / 0.34:
+//                 100    100    47/93/100  0/0/3  0
+//   L = 40, the same lambda/L:
+//                 53/0/0  73/0/0  33/0/0  2/0/0  0
 // Reading it:
-//   - At L = 100 the threshold 0.7 lies above every rough surface correlated
-//     over up to 1.5 D (a sphere and a half; largest F 0.65) and above 95 % of
-//     those correlated over 2 D, and 0.27 below the smallest pattern. The room
-//     below the patterns is left for what the synthetic ones lack: the
-//     harmonics of a strongly nonlinear pattern, which take power outside the
-//     annulus.
-//   - Roughness correlated over 3 D and more looks like a disordered pattern
-//     of long wavelength at L = 100 (F median 0.77), and is mostly not called flat.
-//   - At L = 40 the annulus holds a large share of all the modes, so even white
-//     noise reaches F = 0.64 (median): the rule calls about half of such
-//     surfaces flat and the rest disordered. The quick preset cannot tell a
-//     rough flat layer from disorder; the paper preset can.
+//   - At L = 100 the threshold lies above every rough surface correlated over
+//     up to 1.5 D (a sphere and a half; largest F 0.65) and 99.5 % of those
+//     correlated over 2 D, and 0.27 below the smallest synthetic pattern.
+//   - F is a share of the power, so a pattern under a rough top is found only
+//     if it stands out: at L = 100 a pattern of 1.5 times the top's contrast is
+//     found (at most 3 % called flat), one of equal contrast is called flat
+//     half the time or more, a weaker one always. "Flat" at L = 100 thus
+//     means: no pattern as strong as 1.5 times the surface's roughness.
+//   - Not calibrated: strongly nonlinear patterns, whose harmonics (outside
+//     the annulus) carry much of the power. A lattice of sharp bumps can fall
+//     below 0.7. The room between 0.7 and the synthetic 0.97 is left for them;
+//     as a check, not a calibration, the settled patterns of Figure 1 at
+//     L = 100 have F 0.82 - 0.93 at their strongest phase (`fig1 spectrum`).
+//   - Roughness correlated over 3 D or more looks like a disordered pattern of
+//     long wavelength (F median 0.77), and is mostly not called flat.
+//   - At L = 40 the annulus holds a large share of all the modes: white noise
+//     reaches F = 0.64 (median); the clause calls 84.5 % of white-noise
+//     surfaces flat, 49 % of those correlated over 0.5 D and 1.5 % of those
+//     over 1 D. The quick preset cannot call a grain-scale rough top flat;
+//     the paper preset can.
 //   Like the symmetry thresholds, fixed on synthetic fields, not on a run.
 //
 // temporal_correlations(fields at the same drive phase on cycles k, k+1, ...):
@@ -228,8 +250,8 @@ struct PatternObservables {
   DominantWavelength wavelength;
   SymmetryMeasures symmetry;
   double contrast = 0.0;  // in D
-  // peak_power_fraction at the dominant wavelength (0 if none was found);
-  // NaN = not measured (records written before it was), and the rule skips it.
+  // peak_power_fraction at the dominant wavelength; NaN if no wavelength was
+  // found, or not measured (records written before it was): the rule skips it.
   double peak_fraction = std::numeric_limits<double>::quiet_NaN();
 };
 

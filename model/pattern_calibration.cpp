@@ -89,6 +89,19 @@ HeightField rough_surface_field(double correlation_length, int cells_per_side, d
   return height_field_from_grid(std::move(grid), cells_per_side, cell_side);
 }
 
+HeightField pattern_on_rough_surface(Pattern pattern, double wavelength, double contrast_ratio,
+                                     double correlation_length, int cells_per_side, double cell_side, Random& rng) {
+  if (!(contrast_ratio >= 0.0)) throw std::invalid_argument("pattern_on_rough_surface: contrast_ratio >= 0 expected");
+  HeightField sum = noisy_ideal_field(pattern, wavelength, cells_per_side, cell_side, rng);
+  const HeightField rough = rough_surface_field(correlation_length, cells_per_side, cell_side, rng);
+  // Both are smoothed with zero mean, so their weighted sum is too.
+  const double pattern_weight = contrast_ratio / contrast(sum), rough_weight = 1.0 / contrast(rough);
+  for (std::size_t i = 0; i < sum.heights.size(); ++i)
+    sum.heights[i] = pattern_weight * sum.heights[i] + rough_weight * rough.heights[i];
+  sum.unsmoothed.clear();
+  return sum;
+}
+
 CalibratedField calibrate_field(const HeightField& field) {
   CalibratedField result;
   result.observables = measure_pattern(field);
@@ -139,7 +152,8 @@ CalibrationPopulation rough_surface_population(double correlation_length, int ce
   CalibrationPopulation population;
   Random rng(stream_seed(seed, 0));
   for (int i = 0; i < fields; ++i)
-    population.fields.push_back(calibrate_field(rough_surface_field(correlation_length, cells_per_side, cell_side, rng)));
+    population.fields.push_back(
+        calibrate_field(rough_surface_field(correlation_length, cells_per_side, cell_side, rng)));
   return population;
 }
 

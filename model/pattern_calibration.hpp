@@ -22,7 +22,10 @@
 //     white Gaussian noise of std 1 per cell, smoothed by a Gaussian of
 //     correlation_length (in D; 0: white) with reflecting walls, then through
 //     height_field_from_grid like the others. Only scale-free measures (the
-//     peak power fraction, Q_m) are read from it; its contrast is arbitrary.
+//     peak power fraction, Q_m) are read from it; its contrast is arbitrary;
+//   pattern on a rough surface: a noisy ideal pattern plus a rough surface,
+//     both as smoothed fields, the pattern scaled to contrast_ratio times the
+//     surface's contrast: how weak a pattern under a rough top is still found.
 // Random numbers: granular::Random (bits independent of the standard library),
 // Gaussian by Box-Muller; each population of a row has its own stream, seeded
 // from the row's seed and the population, so that counts do not shift each other.
@@ -49,6 +52,8 @@ HeightField disordered_ring_field(double wavelength, int cells_per_side, double 
                                   double wavelength_jitter = kCalibrationWavelengthJitter);
 
 HeightField rough_surface_field(double correlation_length, int cells_per_side, double cell_side, Random& rng);
+HeightField pattern_on_rough_surface(Pattern pattern, double wavelength, double contrast_ratio,
+                                     double correlation_length, int cells_per_side, double cell_side, Random& rng);
 
 struct CalibratedField {
   PatternObservables observables;

@@ -121,6 +121,7 @@ WindowSummary summarize_window(std::span<const CycleState> states, std::size_t f
   std::array<std::size_t, 5> votes{};
   std::vector<double> landings;
   double found = 0.0, measured = 0.0;
+  w.peak_fraction = 0.0;  // a sum until the end
   for (std::size_t i = first; i < first + count; ++i) {
     const CycleState& c = states[i];
     ++votes[static_cast<std::size_t>(c.pattern_class)];

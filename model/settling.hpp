@@ -44,6 +44,7 @@
 // Each clause names a way a transient can look steady for a while; none is a
 // guess at a cycle count.
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -83,7 +84,7 @@ struct WindowSummary {
   Pattern pattern_class = Pattern::disordered;  // the most frequent (ties: the earlier in Pattern's order)
   double class_share = 0.0;
   double wavelength = 0.0, q2 = 0.0, q4 = 0.0, q6 = 0.0, contrast = 0.0;  // means
-  double peak_fraction = 0.0;  // mean over the cycles where it was measured (NaN if none)
+  double peak_fraction = std::numeric_limits<double>::quiet_NaN();  // mean over the cycles where it was measured
   double contacts_per_particle_per_cycle = 0.0;
   Response layer_flight = Response::unknown;  // from the landings in the window (rule 4 above): they
                                               // repeat every cycle (f1), every 2 (f2) or every 4 (f4)

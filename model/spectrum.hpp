@@ -65,7 +65,7 @@
 //   stripe: 1; the harmonics of a strongly nonlinear pattern take a little);
 //   a surface rough on the grain scale spreads its power over every shell, so
 //   the annulus holds about its share of the modes, weighted by the spectrum's
-//   fall with |k| (the synthetic table in pattern_calibration.hpp). 0 if the
+//   fall with |k| (the synthetic tables in the header of pattern.hpp). 0 if the
 //   resolved modes hold no power.
 //
 // contrast: standard deviation of HeightField::heights (smoothed, mean removed), in D.

@@ -14,6 +14,7 @@
 
 #include "model/height_field.hpp"
 #include "model/pattern.hpp"
+#include "model/random.hpp"
 #include "model/spectrum.hpp"
 
 namespace granular {
@@ -153,6 +154,7 @@ TEST(Spectrum, ExactlyFlatFieldHasNoDominantWavelength) {
   const DominantWavelength result = dominant_wavelength(power_spectrum(field));
   EXPECT_FALSE(result.found);
   EXPECT_TRUE(std::isinf(result.wavelength));
+  EXPECT_TRUE(std::isnan(measure_pattern(field).peak_fraction));  // no wavelength, no peak fraction
   EXPECT_EQ(classify_pattern(measure_pattern(field)), Pattern::flat);
 }
 
@@ -169,10 +171,15 @@ TEST(PeakPowerFraction, HandPlacedModesGiveTheAnnulusShareOfTheResolvedPower) {
   at(0, 7) = at(0, -7) = 0.5;
   at(1, 0) = 40.0;
   at(8, 8) = 40.0;
+  at(8, 3) = 40.0;  // |m| = 8.54 rounds to shell 9 > n / 2: not resolved either
   const double dk = spectrum.bin_spacing();
   EXPECT_DOUBLE_EQ(peak_power_fraction(spectrum, 3.0 * dk), 0.5);
   EXPECT_DOUBLE_EQ(peak_power_fraction(spectrum, 6.0 * dk), 0.5);  // |m| = 7 only: 6 - 3 > 2.5
   EXPECT_DOUBLE_EQ(peak_power_fraction(spectrum, 5.0 * dk), 1.0);  // both within 2.5 bins
+  at(8, 1) = 2.0;  // |m| = 8.06, shell 8 = n / 2: resolved, outside the annulus about 5 (total 4)
+  EXPECT_DOUBLE_EQ(peak_power_fraction(spectrum, 5.0 * dk), 0.5);
+  EXPECT_DOUBLE_EQ(peak_power_fraction(spectrum, 7.5 * dk), 0.75);  // |m| = 7 and 8.06
+  at(8, 1) = 0.0;
   spectrum.power.assign(256, 0.0);
   EXPECT_EQ(peak_power_fraction(spectrum, 3.0 * dk), 0.0);  // no resolved power
 }
@@ -190,18 +197,19 @@ TEST(PeakPowerFraction, NoisyPatternsPutNearlyAllTheirPowerInTheAnnulus) {
 TEST(PeakPowerFraction, WhiteNoiseGivesTheAnnulusShareOfTheModes) {
   // Unsmoothed white noise under the Hann window has the same expected power in
   // every mode, so the fraction in an annulus chosen beforehand (|m| = 10 +- 2.5)
-  // is its share of the resolved modes, counted here independently; each mode's
-  // power is exponential, so the mean over 16 fields (about 16 x 300 modes in
-  // the annulus) is within 5 % of it. At the field's own peak the fraction is
-  // larger: the peak is where the noise happens to be strongest (about 1.2
-  // times here), which is why the threshold comes from synthetic populations.
-  const int n = 100;
-  std::mt19937_64 rng(91);
-  std::normal_distribution<double> gauss(0.0, 1.0);
+  // is its share of the resolved modes, counted here independently. The window
+  // correlates neighbouring modes, so the fraction of one field scatters by
+  // about 15 % (measured); the mean of 200 fields is within 5 % (about 5
+  // standard errors; this seed: 0.6 %). At the field's own peak the fraction is larger: the peak is where
+  // the noise happens to be strongest (about 1.2 times here), which is why the
+  // threshold comes from synthetic populations. Uniform noise (granular::Random,
+  // the same bits on every standard library) is as white as Gaussian.
+  const int n = 100, fields = 200;
+  Random rng(91);
   double measured = 0.0, expected = 0.0;
-  for (int f = 0; f < 16; ++f) {
+  for (int f = 0; f < fields; ++f) {
     std::vector<double> grid(static_cast<std::size_t>(n * n));
-    for (double& h : grid) h = gauss(rng);
+    for (double& h : grid) h = rng.uniform(-1.0, 1.0);
     const PowerSpectrum spectrum = power_spectrum(height_field_from_grid(std::move(grid), n, 1.0, 0.0));
     const double centre = 10.0;
     int inside = 0, resolved = 0;
@@ -216,7 +224,7 @@ TEST(PeakPowerFraction, WhiteNoiseGivesTheAnnulusShareOfTheModes) {
     expected += static_cast<double>(inside) / resolved;
   }
   EXPECT_NEAR(measured / expected, 1.0, 0.05);
-  EXPECT_LT(measured / 16, 0.1);
+  EXPECT_LT(measured / fields, 0.1);
 }
 
 TEST(Pattern, RoughSurfaceWithoutAWavelengthIsFlatWhateverItsContrast) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "model/run.hpp"
 #include "model/settling.hpp"
@@ -56,6 +57,11 @@ TEST(Settling, WindowMeansAreExact) {
   EXPECT_DOUBLE_EQ(w.class_share, 2.0 / 3.0);
   EXPECT_THROW(summarize_window(s, 2, 2), std::invalid_argument);
   EXPECT_THROW(summarize_window(s, 0, 0), std::invalid_argument);
+  // The peak fraction is averaged over the cycles where it was measured only.
+  EXPECT_TRUE(std::isnan(w.peak_fraction));  // none was
+  s[0].pattern.peak_fraction = 0.5;
+  s[2].pattern.peak_fraction = 0.9;
+  EXPECT_DOUBLE_EQ(summarize_window(s, 0, 3).peak_fraction, 0.7);
 }
 
 TEST(Settling, AClassThatFlickersOrChangedHasNotSettled) {
