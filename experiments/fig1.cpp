@@ -191,7 +191,8 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
       << diag.tc_elastic << ',' << scene.seed << ',' << build_commit() << ',' << '"' << machine_class() << '"';
   return {"panel,gamma,f_star,particles,box,cycles,wall_s,collisions_per_particle_per_cycle,lambda,lambda_star,"
           "q2,q4,q6,contrast,pattern,period,layer_flight_period,c1,c2,c4,peak_fraction,class_share,strongest_phase,"
-          "settled,settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,floor_kicks,tc_elastic,seed,commit,machine",
+          "settled,settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,floor_kicks,tc_elastic,seed,commit,"
+          "machine",
           row.str()};
 }
 

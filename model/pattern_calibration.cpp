@@ -45,6 +45,14 @@ const std::vector<double>& rho_values(const CalibrationPopulation& population, i
   return out;
 }
 
+// The q-quantile (q in [0, 1]) of values by rank round(q (n - 1)); 0 if there are none.
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double position = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
+  return values[static_cast<std::size_t>(std::lround(position))];
+}
+
 // Independent stream per (row seed, population).
 std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t population) {
   return seed * 0x9E3779B97F4A7C15ull + (population + 1) * 0xBF58476D1CE4E5B9ull;
@@ -132,19 +140,14 @@ double CalibrationPopulation::fraction_passing(int m, double threshold) const {
 double CalibrationPopulation::rho_quantile(int m, double q) const {
   std::vector<double> values;
   rho_values(*this, m, values);
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double position = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
-  return values[static_cast<std::size_t>(std::lround(position))];
+  return quantile(std::move(values), q);
 }
 
 double CalibrationPopulation::peak_fraction_quantile(double q) const {
-  std::vector<double> values;
-  for (const CalibratedField& f : fields) values.push_back(f.observables.peak_fraction);
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double position = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
-  return values[static_cast<std::size_t>(std::lround(position))];
+  std::vector<double> values;  // of the fields with a wavelength (the others have no peak fraction)
+  for (const CalibratedField& f : fields)
+    if (std::isfinite(f.observables.peak_fraction)) values.push_back(f.observables.peak_fraction);
+  return quantile(std::move(values), q);
 }
 
 CalibrationPopulation rough_surface_population(double correlation_length, int cells_per_side, double cell_side,

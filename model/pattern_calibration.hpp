@@ -72,7 +72,7 @@ struct CalibrationPopulation {
   double fraction_passing(int m, double threshold) const;
   double rho_quantile(int m, double q) const;  // q in [0, 1]; nearest rank
   double rho_min(int m) const { return rho_quantile(m, 0.0); }
-  double peak_fraction_quantile(double q) const;  // of observables.peak_fraction; nearest rank
+  double peak_fraction_quantile(double q) const;  // over the fields with a wavelength; same rank rule
 };
 
 struct CalibrationRow {
