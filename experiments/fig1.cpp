@@ -2,7 +2,8 @@
 // its pattern has settled (model/settling.hpp) or its cycle cap, resuming from
 // checkpoints, and the table of what was measured.
 //
-//   fig1 run PANEL [--preset paper|quick]   one panel: a, b, c (c and d), e, f, g, h
+//   fig1 run PANEL [--preset paper|quick] [--run-on-to N]   one panel: a, b, c (c and d), e, f, g, h
+//                                           (--run-on-to: once settled, on to N cycles, to see it stay)
 //   fig1 analyse PANEL [--preset ...]       its outputs from the latest checkpoint, without running
 //   fig1 spectrum PANEL [--preset ...]      the spectrum of its latest fields (panel_PANEL.h5)
 //   fig1 table [--preset paper|quick]       summary.csv from the panels done
@@ -224,7 +225,10 @@ class FolderLock {
 
 // simulate = false: only the outputs, from the latest checkpoint (fig1 analyse;
 // no lock is needed, a checkpoint being replaced atomically).
-int run_panel(const std::string& panel, const Preset& p, const std::string& command, bool simulate) {
+// run_on_to: keep running a settled panel to this many cycles (a check that
+// the settled state stays), never beyond the cap; 0 stops at settling.
+int run_panel(const std::string& panel, const Preset& p, const std::string& command, bool simulate,
+              std::int64_t run_on_to = 0) {
   Scene scene = load_scene(join(p.config_dir, "scene_" + panel + ".toml"));
   const std::int64_t cap = scene.cycles;
   const std::string folder = join(p.out_dir, "runs/" + panel);
@@ -253,7 +257,7 @@ int run_panel(const std::string& panel, const Preset& p, const std::string& comm
       verdict = assess_settling(cycle_states(record, scene.particles), p.settle);
       std::printf("panel %s: %lld cycles: %s\n", panel.c_str(), static_cast<long long>(done), verdict.reason.c_str());
       std::fflush(stdout);
-      if (verdict.settled || done >= cap) break;
+      if ((verdict.settled && done >= run_on_to) || done >= cap) break;
     }
     scene.cycles = std::min(cap, (done / chunk_cycles + 1) * chunk_cycles);
     RunOptions options{folder, true, true, {}};
@@ -404,6 +408,10 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "run (or resume) one panel until it settles or reaches its cycle cap");
   run_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
   run_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
+  std::int64_t run_on_to = 0;
+  run_cmd->add_option("--run-on-to", run_on_to, "once settled, run on to this many cycles (at most the cap): "
+                                               "does the state stay?")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000}));
   auto* analyse_cmd = app.add_subcommand("analyse", "write one panel's outputs from its latest checkpoint, without running it");
   analyse_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
   analyse_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
@@ -420,7 +428,7 @@ int main(int argc, char** argv) {
     if (*spectrum_cmd) return spectrum(panel, p);
     std::string command = "fig1";
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
-    return run_panel(panel, p, command, !*analyse_cmd);
+    return run_panel(panel, p, command, !*analyse_cmd, run_on_to);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fig1: %s\n", e.what());
     return 2;
