@@ -200,10 +200,11 @@ TEST(PeakPowerFraction, WhiteNoiseGivesTheAnnulusShareOfTheModes) {
   // is its share of the resolved modes, counted here independently. The window
   // correlates neighbouring modes, so the fraction of one field scatters by
   // about 15 % (measured); the mean of 200 fields is within 5 % (about 5
-  // standard errors; this seed: 0.6 %). At the field's own peak the fraction is larger: the peak is where
-  // the noise happens to be strongest (about 1.2 times here), which is why the
-  // threshold comes from synthetic populations. Uniform noise (granular::Random,
-  // the same bits on every standard library) is as white as Gaussian.
+  // standard errors; this seed: 0.6 %). At the field's own peak the fraction
+  // is larger (about 1.2 times, measured): the peak is where the noise happens
+  // to be strongest, which is why the threshold comes from synthetic
+  // populations. Uniform noise (granular::Random, the same bits on every
+  // standard library) is as white as Gaussian.
   const int n = 100, fields = 200;
   Random rng(91);
   double measured = 0.0, expected = 0.0;
