@@ -8,6 +8,10 @@
 //   fig1 spectrum PANEL [--preset ...]      the spectrum of its latest fields (panel_PANEL.h5)
 //   fig1 table [--preset paper|quick]       summary.csv from the panels done
 //
+// --seed N (run, analyse, spectrum): a replica of the panel from another initial
+// condition, the scene's [initial] seed replaced by N; it runs in runs/PANEL-seedN
+// and writes panel_PANEL-seedN.*, beside the panel and outside summary.csv.
+//
 // Presets: paper reads configs/scene_PANEL.toml (P = 60000, L = 100 D) and
 // writes data/fig1/; quick reads configs/quick/scene_PANEL.toml (L = 40 D, the
 // same depth) and writes data/quick/fig1/. A scene file's run.cycles is the
@@ -68,6 +72,11 @@ constexpr std::int64_t chunk_cycles = 10;   // the settle rule is checked every 
 constexpr std::int64_t trace_cycles = 8;    // cycles in the Figure 4 trace
 
 std::string join(const std::string& dir, const std::string& name) { return dir + "/" + name; }
+
+// The name of a panel's run and outputs: the panel, or PANEL-seedN for a replica.
+std::string run_name(const std::string& panel, std::optional<std::uint64_t> seed) {
+  return seed ? panel + "-seed" + std::to_string(*seed) : panel;
+}
 
 void write_matrix(std::ostream& out, const HeightField& f) {
   const int n = f.cells_per_side;
@@ -227,9 +236,12 @@ class FolderLock {
 // no lock is needed, a checkpoint being replaced atomically).
 // run_on_to: keep running a settled panel to this many cycles (a check that
 // the settled state stays), never beyond the cap; 0 stops at settling.
-int run_panel(const std::string& panel, const Preset& p, const std::string& command, bool simulate,
-              std::int64_t run_on_to = 0) {
-  Scene scene = load_scene(join(p.config_dir, "scene_" + panel + ".toml"));
+// seed: a replica's seed (see the header), named in every output of the run.
+int run_panel(const std::string& scene_panel, const Preset& p, const std::string& command, bool simulate,
+              std::int64_t run_on_to, std::optional<std::uint64_t> seed) {
+  Scene scene = load_scene(join(p.config_dir, "scene_" + scene_panel + ".toml"));
+  if (seed) scene.seed = *seed;
+  const std::string panel = run_name(scene_panel, seed);
   const std::int64_t cap = scene.cycles;
   const std::string folder = join(p.out_dir, "runs/" + panel);
   std::filesystem::create_directories(folder);
@@ -409,15 +421,20 @@ int main(int argc, char** argv) {
   run_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
   run_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
   std::int64_t run_on_to = 0;
+  std::optional<std::uint64_t> seed;
+  const std::string seed_help = "a replica from another initial condition: the scene's seed replaced by this";
+  run_cmd->add_option("--seed", seed, seed_help);
   run_cmd->add_option("--run-on-to", run_on_to, "once settled, run on to this many cycles (at most the cap): "
                                                "does the state stay?")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000}));
   auto* analyse_cmd = app.add_subcommand("analyse", "write one panel's outputs from its latest checkpoint, without running it");
   analyse_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
   analyse_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
+  analyse_cmd->add_option("--seed", seed, seed_help);
   auto* spectrum_cmd = app.add_subcommand("spectrum", "the spectrum of one panel's latest fields (panel_PANEL.h5)");
   spectrum_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
   spectrum_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
+  spectrum_cmd->add_option("--seed", seed, seed_help);
   auto* table_cmd = app.add_subcommand("table", "write summary.csv from the panels run so far");
   table_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
   CLI11_PARSE(app, argc, argv);
@@ -425,10 +442,10 @@ int main(int argc, char** argv) {
     const Preset p = preset(preset_name);
     std::filesystem::create_directories(p.out_dir);
     if (*table_cmd) return table(p);
-    if (*spectrum_cmd) return spectrum(panel, p);
+    if (*spectrum_cmd) return spectrum(run_name(panel, seed), p);
     std::string command = "fig1";
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
-    return run_panel(panel, p, command, !*analyse_cmd, run_on_to);
+    return run_panel(panel, p, command, !*analyse_cmd, run_on_to, seed);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fig1: %s\n", e.what());
     return 2;
