@@ -16,7 +16,7 @@ CellGrid::CellGrid(double box, double min_side, double z_floor, double z_ceiling
   side_z_ = min_side;
   nz_ = std::max(3, static_cast<std::int32_t>(std::ceil((z_ceiling - z_floor) / side_z_)));
   head_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_, -1);
-  next_.assign(particles, -1);
+  next_.assign(particles + 1, -1);
   prev_.assign(particles, -1);
   tabulate_offsets();
 }
@@ -36,7 +36,7 @@ CellGrid CellGrid::periodic_cube(double box, double min_side, std::size_t partic
   grid.side_x_ = grid.side_y_ = grid.side_z_ = box / grid.nx_;
   grid.z_floor_ = 0.0;
   grid.head_.assign(static_cast<std::size_t>(grid.nx_) * grid.ny_ * grid.nz_, -1);
-  grid.next_.assign(particles, -1);
+  grid.next_.assign(particles + 1, -1);
   grid.prev_.assign(particles, -1);
   return grid;
 }
@@ -129,16 +129,16 @@ void CellGrid::clear() {
 
 void CellGrid::insert(std::int32_t p, std::int32_t cell) {
   prev_[p] = -1;
-  next_[p] = head_[cell];
+  successor(p) = head_[cell];
   if (head_[cell] >= 0) prev_[head_[cell]] = p;
   head_[cell] = p;
 }
 
 void CellGrid::remove(std::int32_t p, std::int32_t cell) {
-  if (prev_[p] >= 0) next_[prev_[p]] = next_[p];
-  else head_[cell] = next_[p];
-  if (next_[p] >= 0) prev_[next_[p]] = prev_[p];
-  prev_[p] = next_[p] = -1;
+  if (prev_[p] >= 0) successor(prev_[p]) = successor(p);
+  else head_[cell] = successor(p);
+  if (successor(p) >= 0) prev_[successor(p)] = prev_[p];
+  prev_[p] = successor(p) = -1;
 }
 
 }  // namespace granular

@@ -57,7 +57,7 @@ class CellGrid {
   void clear();  // empties every cell, keeping the geometry
   void remove(std::int32_t particle, std::int32_t cell);
   [[nodiscard]] std::int32_t first(std::int32_t cell) const { return head_[cell]; }
-  [[nodiscard]] std::int32_t next(std::int32_t particle) const { return next_[particle]; }
+  [[nodiscard]] std::int32_t next(std::int32_t particle) const { return next_[particle + 1]; }
 
   // Replaces `out` with the spheres of the 27 cells around `cell` (including
   // `cell`). Gathering them first lets the caller prefetch their states, so
@@ -82,8 +82,25 @@ class CellGrid {
       for_each_neighbour(cell, put);
       return n;
     }
-    for (const std::int32_t offset : offsets_)
-      for (std::int32_t j = head_[cell + offset]; j >= 0; j = next_[j]) put(j);
+    // The first spheres of each cell (unrolled_per_cell) are taken without a
+    // branch on the list's end, whose exit was a coin toss at every cell: the
+    // end's successor is the end again (next_[0], kept at -1), and each is
+    // written, and counted only if it is a sphere.
+    const std::int32_t* successor = next_.data() + 1;
+    for (const std::int32_t offset : offsets_) {
+      if (n + unrolled_per_cell > room) {
+        out.resize(2 * n + 64);
+        slot = out.data();
+        room = out.size();
+      }
+      std::int32_t j = head_[cell + offset];
+      for (std::size_t k = 0; k < unrolled_per_cell; ++k) {
+        slot[n] = j;
+        n += static_cast<std::size_t>(j >= 0);
+        j = successor[j];
+      }
+      for (; j >= 0; j = successor[j]) put(j);
+    }
     return n;
   }
 
@@ -97,7 +114,7 @@ class CellGrid {
         for (std::int32_t dy = -1; dy <= 1; ++dy)
           for (std::int32_t dx = -1; dx <= 1; ++dx)
             for (std::int32_t j = head_[index(wrap(cx + dx, nx_), wrap(cy + dy, ny_), wrap(cz + dz, nz_))]; j >= 0;
-                 j = next_[j])
+                 j = next(j))
               f(j);
       return;
     }
@@ -107,7 +124,7 @@ class CellGrid {
     for (std::int32_t iz = z0; iz <= z1; ++iz)
       for (std::int32_t iy = y0; iy <= y1; ++iy)
         for (std::int32_t ix = x0; ix <= x1; ++ix)
-          for (std::int32_t j = head_[index(ix, iy, iz)]; j >= 0; j = next_[j]) f(j);
+          for (std::int32_t j = head_[index(ix, iy, iz)]; j >= 0; j = next(j)) f(j);
   }
 
   [[nodiscard]] std::int32_t nx() const { return nx_; }
@@ -138,8 +155,14 @@ class CellGrid {
   bool periodic_ = false;
   std::int32_t nx_ = 1, ny_ = 1, nz_ = 1;
   double side_x_ = 1.0, side_y_ = 1.0, side_z_ = 1.0, z_floor_ = 0.0;
+  // next_[p + 1] follows sphere p in its cell's list; next_[0] = -1 is the end's
+  // own successor, so a walk may step past the end without a branch.
   std::vector<std::int32_t> head_, next_, prev_;
+  std::int32_t& successor(std::int32_t p) { return next_[static_cast<std::size_t>(p) + 1]; }
   std::array<std::int32_t, 27> offsets_{};  // index offsets of the 27 cells around an interior cell
+  // Spheres per cell the gather takes without a branch. A cell of the layer
+  // holds about one sphere; 2 was faster than 1, 3 and 4 (bench/PERFORMANCE.md).
+  static constexpr std::size_t unrolled_per_cell = 2;
   void tabulate_offsets();
 };
 

@@ -682,5 +682,38 @@ TEST(CellGrid, EverySphereWithinContactRangeIsAmongTheVisitedNeighbours) {
   EXPECT_GT(verify("moved"), 2 * n);
 }
 
+// The gather (interior cells take a branch-free walk of each cell's first
+// spheres) lists exactly the spheres the plain walk visits, in its order: the
+// order decides ties between events, so it keeps the engine's bits. Cells hold
+// 0 to 7 spheres, so both the unrolled part and the rest of a list are taken.
+TEST(CellGrid, GatherListsTheVisitedNeighboursInTheirOrder) {
+  const GridSetup g;
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  CellGrid grid(g.box, g.min_side, g.z_floor, g.z_ceiling, 4000);
+  std::int32_t next_sphere = 0;
+  std::vector<int> histogram(8, 0);
+  for (std::int32_t cell = 0; cell < static_cast<std::int32_t>(grid.cells()); ++cell) {
+    const int count = static_cast<int>(rng() % 8);
+    ++histogram[count];
+    for (int k = 0; k < count; ++k) grid.insert(next_sphere++, cell);
+  }
+  ASSERT_LE(next_sphere, 4000);
+  for (int count = 0; count < 8; ++count) EXPECT_GT(histogram[count], 20) << count << " spheres per cell";
+  std::vector<std::int32_t> gathered(1, -7);  // too small: the gather must grow it
+  for (std::int32_t cell = 0; cell < static_cast<std::int32_t>(grid.cells()); ++cell) {
+    std::vector<std::int32_t> visited;
+    grid.for_each_neighbour(cell, [&](std::int32_t j) { visited.push_back(j); });
+    const std::size_t count = grid.gather_neighbours(cell, gathered);
+    ASSERT_EQ(count, visited.size()) << "cell " << cell;
+    EXPECT_TRUE(std::equal(visited.begin(), visited.end(), gathered.begin())) << "cell " << cell;
+  }
+  // Emptied again (removal keeps the end's own successor at -1), nothing is gathered.
+  for (std::int32_t cell = 0; cell < static_cast<std::int32_t>(grid.cells()); ++cell)
+    while (grid.first(cell) >= 0) grid.remove(grid.first(cell), cell);
+  for (std::int32_t cell = 0; cell < static_cast<std::int32_t>(grid.cells()); ++cell)
+    EXPECT_EQ(grid.gather_neighbours(cell, gathered), 0u) << "cell " << cell;
+}
+
 }  // namespace
 }  // namespace granular
