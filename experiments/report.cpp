@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "model/atomic_file.hpp"
 #include "model/csv_table.hpp"
@@ -31,6 +32,37 @@ std::string file_text(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Replicas of panels from other initial conditions (`fig1 run PANEL --seed N`),
+// each from its panel_PANEL-seedN.row.csv, beside the panels they repeat.
+void replicas(std::ostream& md, const std::string& dir) {
+  std::vector<std::string> rows;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with("panel_") && name.find("-seed") != std::string::npos && name.ends_with(".row.csv"))
+      rows.push_back(entry.path().string());
+  }
+  if (rows.empty()) return;
+  std::sort(rows.begin(), rows.end());
+  md << "Replicas from other initial conditions (`build/experiments/fig1 run PANEL --seed N`; the same scene "
+        "with its seed replaced), from `"
+     << dir << "/panel_PANEL-seedN.row.csv`:\n\n"
+     << "| replica | seed | ours | waves (C1, C2, C4) | λ* | Q2, Q4, Q6 | contrast (D) | cycles | wall (s/cycle) "
+        "| state |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& path : rows) {
+    const CsvTable t = CsvTable::read(path);
+    const auto num = [&](const std::string& c, int d) {
+      return t.cell(0, c).empty() ? std::string("—") : fixed(t.number(0, c), d);
+    };
+    md << "| " << t.cell(0, "panel") << " | " << t.cell(0, "seed") << " | " << t.cell(0, "pattern") << " | "
+       << t.cell(0, "period") << " (" << num("c1", 2) << ", " << num("c2", 2) << ", " << num("c4", 2) << ") | "
+       << num("lambda_star", 2) << " | " << num("q2", 2) << ", " << num("q4", 2) << ", " << num("q6", 2) << " | "
+       << num("contrast", 2) << " | " << t.cell(0, "cycles") << " | " << num("wall_s_per_cycle", 1) << " | "
+       << (t.cell(0, "settled") == "yes" ? "settled" : "not settled") << " (" << t.cell(0, "settle_reason") << ") |\n";
+  }
+  md << "\n";
 }
 
 void figure1(std::ostream& md, const std::string& dir, const std::string& figure) {
@@ -91,6 +123,7 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
      << " not settled or not run. Commit and machine of each panel: the `commit` and `machine` columns of `"
      << summary << "`, and `" << dir << "/panel_*.provenance` (one line per session).\n\n"
      << "![Figure 1](" << figure << ")\n\n";
+  replicas(md, dir);
 
   // The hard cases at scale (DESIGN.md sections 4 and 6): the deepest overlap of
   // every run and what its regularisations did, over all its cycles.
