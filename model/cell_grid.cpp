@@ -129,16 +129,16 @@ void CellGrid::clear() {
 
 void CellGrid::insert(std::int32_t p, std::int32_t cell) {
   prev_[p] = -1;
-  successor(p) = head_[cell];
+  next_of(p) = head_[cell];
   if (head_[cell] >= 0) prev_[head_[cell]] = p;
   head_[cell] = p;
 }
 
 void CellGrid::remove(std::int32_t p, std::int32_t cell) {
-  if (prev_[p] >= 0) successor(prev_[p]) = successor(p);
-  else head_[cell] = successor(p);
-  if (successor(p) >= 0) prev_[successor(p)] = prev_[p];
-  prev_[p] = successor(p) = -1;
+  if (prev_[p] >= 0) next_of(prev_[p]) = next_of(p);
+  else head_[cell] = next_of(p);
+  if (next_of(p) >= 0) prev_[next_of(p)] = prev_[p];
+  prev_[p] = next_of(p) = -1;
 }
 
 }  // namespace granular

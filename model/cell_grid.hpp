@@ -158,7 +158,7 @@ class CellGrid {
   // next_[p + 1] follows sphere p in its cell's list; next_[0] = -1 is the end's
   // own successor, so a walk may step past the end without a branch.
   std::vector<std::int32_t> head_, next_, prev_;
-  std::int32_t& successor(std::int32_t p) { return next_[static_cast<std::size_t>(p) + 1]; }
+  std::int32_t& next_of(std::int32_t p) { return next_[static_cast<std::size_t>(p) + 1]; }
   std::array<std::int32_t, 27> offsets_{};  // index offsets of the 27 cells around an interior cell
   // Spheres per cell the gather takes without a branch. A cell of the layer
   // holds about one sphere; 2 was faster than 1, 3 and 4 (bench/PERFORMANCE.md).
