@@ -689,7 +689,6 @@ TEST(CellGrid, EverySphereWithinContactRangeIsAmongTheVisitedNeighbours) {
 TEST(CellGrid, GatherListsTheVisitedNeighboursInTheirOrder) {
   const GridSetup g;
   std::mt19937_64 rng(4242);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   CellGrid grid(g.box, g.min_side, g.z_floor, g.z_ceiling, 4000);
   std::int32_t next_sphere = 0;
   std::vector<int> histogram(8, 0);
