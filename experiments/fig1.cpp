@@ -417,24 +417,23 @@ int main(int argc, char** argv) {
   CLI::App app{"fig1: the Figure 1 scenes of Bizon et al. (1998), each until settled"};
   app.require_subcommand(1);
   std::string preset_name = "paper", panel;
-  auto* run_cmd = app.add_subcommand("run", "run (or resume) one panel until it settles or reaches its cycle cap");
-  run_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
-  run_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
-  std::int64_t run_on_to = 0;
   std::optional<std::uint64_t> seed;
-  const std::string seed_help = "a replica from another initial condition: the scene's seed replaced by this";
-  run_cmd->add_option("--seed", seed, seed_help);
+  // What every command on one panel takes: the panel, the preset and a replica's seed.
+  const auto add_panel_options = [&](CLI::App* command) {
+    command->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
+    command->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
+    command->add_option("--seed", seed, "a replica from another initial condition: the scene's seed replaced by this");
+  };
+  auto* run_cmd = app.add_subcommand("run", "run (or resume) one panel until it settles or reaches its cycle cap");
+  add_panel_options(run_cmd);
+  std::int64_t run_on_to = 0;
   run_cmd->add_option("--run-on-to", run_on_to, "once settled, run on to this many cycles (at most the cap): "
                                                "does the state stay?")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000}));
   auto* analyse_cmd = app.add_subcommand("analyse", "write one panel's outputs from its latest checkpoint, without running it");
-  analyse_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
-  analyse_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
-  analyse_cmd->add_option("--seed", seed, seed_help);
+  add_panel_options(analyse_cmd);
   auto* spectrum_cmd = app.add_subcommand("spectrum", "the spectrum of one panel's latest fields (panel_PANEL.h5)");
-  spectrum_cmd->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
-  spectrum_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
-  spectrum_cmd->add_option("--seed", seed, seed_help);
+  add_panel_options(spectrum_cmd);
   auto* table_cmd = app.add_subcommand("table", "write summary.csv from the panels run so far");
   table_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
   CLI11_PARSE(app, argc, argv);

@@ -34,6 +34,11 @@ std::string file_text(const std::string& path) {
   return s.str();
 }
 
+// A table's number rounded to `digits`, or a dash where it was not measured (empty).
+std::string number_or_dash(const CsvTable& t, std::size_t row, const std::string& column, int digits) {
+  return t.cell(row, column).empty() ? std::string("—") : fixed(t.number(row, column), digits);
+}
+
 // Replicas of panels from other initial conditions (`fig1 run PANEL --seed N`),
 // each from its panel_PANEL-seedN.row.csv, beside the panels they repeat.
 void replicas(std::ostream& md, const std::string& dir) {
@@ -53,9 +58,7 @@ void replicas(std::ostream& md, const std::string& dir) {
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& path : rows) {
     const CsvTable t = CsvTable::read(path);
-    const auto num = [&](const std::string& c, int d) {
-      return t.cell(0, c).empty() ? std::string("—") : fixed(t.number(0, c), d);
-    };
+    const auto num = [&](const std::string& c, int d) { return number_or_dash(t, 0, c, d); };
     md << "| " << t.cell(0, "panel") << " | " << t.cell(0, "seed") << " | " << t.cell(0, "pattern") << " | "
        << t.cell(0, "period") << " (" << num("c1", 2) << ", " << num("c2", 2) << ", " << num("c4", 2) << ") | "
        << num("lambda_star", 2) << " | " << num("q2", 2) << ", " << num("q4", 2) << ", " << num("q6", 2) << " | "
@@ -109,9 +112,7 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
                                 : ours.cell(r, "layer_flight_period") == "f/2" ? "2 cycles"
                                 : ours.cell(r, "layer_flight_period") == "f/4" ? "4 cycles"
                                                                                 : "?";
-    const auto num = [&](const std::string& c, int d) {
-      return ours.cell(r, c).empty() ? std::string("—") : fixed(ours.number(r, c), d);
-    };
+    const auto num = [&](const std::string& c, int d) { return number_or_dash(ours, r, c, d); };
     md << "| " << panel << " | " << ours.cell(r, "gamma") << " | " << ours.cell(r, "f_star") << " | " << expected
        << " | " << pattern << " | " << period << " (" << num("c1", 2) << ", " << num("c2", 2) << ", " << num("c4", 2)
        << ") | " << landing << " | " << num("lambda_star", 2) << " | " << num("q2", 2) << ", " << num("q4", 2) << ", "

@@ -69,12 +69,15 @@ class CellGrid {
   std::size_t gather_neighbours(std::int32_t cell, std::vector<std::int32_t>& out) const {
     std::size_t n = 0, room = out.size();
     std::int32_t* slot = out.data();
-    const auto put = [&](std::int32_t j) {
-      if (n == room) {
+    const auto make_room = [&](std::size_t more) {  // for `more` <= 64 slots past the n written
+      if (n + more > room) {
         out.resize(2 * n + 64);
         slot = out.data();
         room = out.size();
       }
+    };
+    const auto put = [&](std::int32_t j) {
+      make_room(1);
       slot[n++] = j;
     };
     const auto [cx, cy, cz] = coords(cell);
@@ -88,11 +91,7 @@ class CellGrid {
     // written, and counted only if it is a sphere.
     const std::int32_t* successor = next_.data() + 1;
     for (const std::int32_t offset : offsets_) {
-      if (n + unrolled_per_cell > room) {
-        out.resize(2 * n + 64);
-        slot = out.data();
-        room = out.size();
-      }
+      make_room(unrolled_per_cell);
       std::int32_t j = head_[cell + offset];
       for (std::size_t k = 0; k < unrolled_per_cell; ++k) {
         slot[n] = j;
