@@ -24,12 +24,11 @@ PlatePrediction predict_plate(double t0, double z, double vz, double radius, con
   const double curvature_bound = gravity * (1.0 + drive.gamma());
   const PlateGap start = plate_gap(t0, z, vz, radius, drive, 0.0);
   if (start.gap <= plate_contact_tolerance && start.rate < 0.0) return {0.0, true};
-  const double offset = std::min(start.gap, 0.0);
 
   double tau = 0.0;
   for (int step = 0; step < plate_step_budget; ++step) {
     const PlateGap now = step == 0 ? start : plate_gap(t0, z, vz, radius, drive, tau);
-    const double gap = std::max(now.gap - offset, 0.0);
+    const double gap = std::max(now.gap, 0.0);  // inside by round-off: touching
     if (step > 0 && gap <= plate_contact_tolerance && now.rate <= 0.0) return {tau, true};
     const double advance = (now.rate + std::sqrt(now.rate * now.rate + 2.0 * curvature_bound * gap)) /
                            curvature_bound;

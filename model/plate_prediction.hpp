@@ -14,8 +14,14 @@
 // accepted when the gap is within `contact_tolerance` and not opening.
 //
 // A sphere starting a hair inside the plate (round-off after a contact) and
-// moving away is searched relative to its present overlap, so it is neither
-// re-collided at once nor let deeper.
+// moving away is not re-collided at once: inside, the gap counts as zero, and
+// the search waits for the rate to turn. Its next contact is its return to the
+// plate's surface (or, for a hop lower than its depth, its turn back, at a
+// shallower depth). The reference is the surface itself, never the depth of the
+// previous contact: the computed gap carries a round-off (the phase omega t
+// carries ulp(t), ~1e-12 D by t ~ 5000) as large as the tolerance, the first
+// sample under a threshold is biased low, and a reference taken from it would
+// ratchet a chattering sphere deeper at every hop.
 //
 // Returns the time of contact, or, when no contact happens before `horizon`, a
 // time with contact = false: +infinity, or the point where the step budget ran

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "model/initial_condition.hpp"
 #include "support.hpp"
@@ -65,6 +66,40 @@ TEST(HardCases, SpheresLeftInsideEachOtherByRoundOffSeparateWithoutDeepening) {
     const auto r = sim.positions_at(sim.time());
     EXPECT_GE((r[0] - r[1]).norm(), d - 1e-15) << "approach " << approach;
   }
+}
+
+// The chatter of panel (f): a ball carried on the plate through the part of the
+// stroke where the plate accelerates upward, hopping at the rebound floor,
+// tens of thousands of contacts in half a cycle. Late in a run (t ~ 5000) the
+// plate's phase omega t carries ulp(t), so the computed gap has a round-off of
+// ~1e-12 D, as large as the contact tolerance; a contact rule that took its
+// reference from the previous contact's computed depth ratcheted it deeper by
+// that round-off at every hop (4.6e-9 D in (f) after 1100 cycles).
+TEST(HardCases, BallCarriedOnTheRisingPlateLateInARunNeverSinksIntoIt) {
+  // Panel (f)'s drive, Gamma = 5.79 and f = 0.47 sqrt(g/H) at its depth H, for one ball.
+  const Scene paper = testing::small_scene(60000, 100.0, 5.79, 0.47);
+  Scene s = one_ball_scene(5.79, 1.0);
+  s.f_star = 0.47 * std::sqrt(s.depth() / paper.depth());
+  const PlateDrive d = s.drive();
+  const double T = s.period();
+  const double lowest = 1000.25 * T + 0.5 * T;  // the plate at the bottom, accelerating up at Gamma g
+  Particle p = testing::sphere(Vec3(1.5, 1.5, d.height(lowest) + 0.5), Vec3(0, 0, d.velocity(lowest)));
+  p.time = lowest;
+  Simulation sim(s, {p}, lowest);
+  const double rate_bound = (1.0 + s.gamma) / (2.0 * s.contact.min_rebound_speed);
+  const auto budget = static_cast<std::uint64_t>(2.0 * rate_bound * T);
+  for (int k = 1; k <= 32; ++k) {
+    ASSERT_TRUE(run_within_budget(sim, lowest + k * T / 64, budget)) << "stalled at sample " << k;
+    const Vec3 r = sim.positions_at(sim.time())[0];
+    ASSERT_GE(r.z() - 0.5 - d.height(sim.time()), -overlap_limit) << "below the plate at t = " << sim.time();
+  }
+  EXPECT_GT(sim.counts().plate, 10000u);  // it does chatter
+  EXPECT_LE(sim.diagnostics().deepest_overlap, overlap_limit);
+  expect_sound(sim);
+  RecordProperty("plate_contacts", static_cast<int>(sim.counts().plate));
+  char deepest[32];
+  std::snprintf(deepest, sizeof deepest, "%.3e", sim.diagnostics().deepest_overlap);
+  RecordProperty("deepest_overlap", deepest);
 }
 
 // A ball whose flight just grazes the plate near the top of the stroke, where

@@ -478,26 +478,31 @@ TEST(PredictPlate, GrazingMinimaAboveToleranceAreNoContactsAndBelowZeroAreFound)
   check_plate_kind(PlateCase::grazing, 2000, 4444, "grazing");
 }
 
+// A hair inside the plate after a contact (round-off), leaving. The reference
+// is the plate's surface, not the start depth: the next contact is the gap's
+// return to zero, found like any other root.
 TEST(PredictPlate, StartingAHairInsideAndLeavingIsNeitherRecollidedNorLetDeeper) {
   std::mt19937_64 rng(4646);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  int failures = 0, restarts = 0;
+  int failures = 0, restarts = 0, drawn = 0;
   for (int i = 0; i < 2000 && failures < 10; ++i) {
     PlateState s;
     s.radius = 0.495 + 0.01 * unit(rng);
     s.drive = PlateDrive::from_gamma_frequency(8.0 * unit(rng), 0.05 + 0.95 * unit(rng));
-    s.t0 = 200.0 * unit(rng);
+    s.t0 = i % 2 == 0 ? 200.0 * unit(rng) : 1e4 + 9e4 * unit(rng);  // early and late in a run
     const double h0 = -log_uniform(rng, 1e-15, 1e-12);
     const double rate = log_uniform(rng, 1e-9, 1.0);
     s.z = s.drive.height(s.t0) + s.radius + h0;
     s.vz = s.drive.velocity(s.t0) + rate;
     const ld h_start = plate_gap_ld(s, 0);
-    if (!(h_start < 0)) continue;
     const double m = gravity * (1.0 + s.drive.gamma());
-    // The sphere leaves; the contact comes when the gap is back to its start
-    // value (h - h(0) has its first root after tau_e, before which it is > 0).
-    const double tau_e = 0.01 * 2.0 * rate / m;
-    auto f = [&](ld t) { return plate_gap_ld(s, tau_e + t) - h_start; };
+    // Hops higher than 4 times the depth leave the plate by tau_e = 2 |h0| / rate
+    // (lower ones: the next test); the contact is the first root of h after it.
+    if (!(h_start < 0) || rate * rate < 8.0 * m * -h0) continue;
+    ++drawn;
+    const double tau_e = 2.0 * -double(h_start) / rate;
+    if (!(plate_gap_ld(s, tau_e) > 0)) continue;
+    auto f = [&](ld t) { return plate_gap_ld(s, tau_e + t); };
     const double drop = s.z - s.radius + s.drive.amplitude;
     const double tau_bound = s.vz + std::sqrt(s.vz * s.vz + 2.0 * gravity * drop) + 1e-6;
     const OracleRoot truth = oracle(f, m).first_root(tau_bound, 1e-2L);
@@ -507,17 +512,50 @@ TEST(PredictPlate, StartingAHairInsideAndLeavingIsNeitherRecollidedNorLetDeeper)
     restarts += a.restarts;
     const int before = failure_count();
     ASSERT_TRUE(a.p.contact) << "state " << i;
-    EXPECT_GT(a.p.time, 0.0) << "state " << i << ": re-collided at once, h0 " << h0 << " rate " << rate;
+    EXPECT_GT(a.p.time, tau_e) << "state " << i << ": re-collided before leaving, h0 " << h0 << " rate " << rate;
     const double gap = double(plate_gap_ld(s, a.p.time));
-    const double round_off = gap_round_off(s, a.p.time);
-    EXPECT_GE(gap, double(h_start) - round_off) << "state " << i << ": let deeper";
-    EXPECT_GE(gap, -1e-9) << "state " << i;
-    EXPECT_TRUE(std::abs(a.p.time - tstar) <= 1e-9 ||
-                (gap <= double(h_start) + plate_contact_tolerance + round_off))
+    // As in check_plate_kind: the gap as a double is known to +-delta only.
+    const double delta = gap_round_off(s, tau_bound);
+    // Never after the root, unless by the gap's round-off: returning at the slow
+    // rate it left with, the last step (taken on one evaluation of the gap,
+    // accepted on another) can land past the root by twice the round-off.
+    EXPECT_TRUE(a.p.time - tstar <= 1e-12 * std::max(1.0, tstar) || gap >= -2.0 * delta)
+        << "state " << i << ": late by " << a.p.time - tstar << ", inside the plate by " << -gap;
+    EXPECT_GE(gap, -1e-9) << "state " << i << ": below the plate";
+    EXPECT_TRUE(std::abs(a.p.time - tstar) <= 1e-9 || gap <= plate_contact_tolerance + delta)
         << "state " << i << ": predicted " << a.p.time << " true " << tstar << " gap " << gap;
     if (failure_count() > before) ++failures;
   }
-  std::printf("hair inside: %d restarts\n", restarts);
+  EXPECT_GT(drawn, 500);
+  std::printf("hair inside: %d states, %d restarts\n", drawn, restarts);
+}
+
+// A hop lower than its depth never reaches the surface: it touches where it
+// turns back (h' = 0), shallower than it started, never at once.
+TEST(PredictPlate, AHopLowerThanItsStartDepthTouchesWhereItTurnsBack) {
+  std::mt19937_64 rng(4747);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    PlateState s;
+    s.radius = 0.5;
+    s.drive = PlateDrive::from_gamma_frequency(8.0 * unit(rng), 0.05 + 0.95 * unit(rng));
+    s.t0 = 1e4 * unit(rng);
+    const double h0 = -log_uniform(rng, 1e-12, 1e-10);
+    s.z = s.drive.height(s.t0) + s.radius + h0;
+    // Relative acceleration g + a_plate at least g/2, and a hop of at most h0 / 100.
+    const double a_rel = gravity + s.drive.acceleration(s.t0);
+    if (a_rel < 0.5 * gravity) continue;
+    const double rate = std::sqrt(2.0 * a_rel * -h0 / 100.0);
+    s.vz = s.drive.velocity(s.t0) + rate;
+    const PlatePrediction p = predict_plate(s.t0, s.z, s.vz, s.radius, s.drive, inf);
+    ASSERT_TRUE(p.contact) << "state " << i;
+    EXPECT_GT(p.time, 0.0) << "state " << i;
+    // The state as stored, not as drawn: placing z next to the plate has the gap's round-off.
+    const double h_start = double(plate_gap_ld(s, 0)), h = double(plate_gap_ld(s, p.time));
+    const double round_off = gap_round_off(s, p.time);
+    EXPECT_GE(h, h_start - round_off) << "state " << i << ": let deeper";
+    EXPECT_LE(h, plate_contact_tolerance + round_off) << "state " << i << ": not a touch";
+  }
 }
 
 // =================================================================== cell grid
