@@ -186,6 +186,13 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
     if (v) o << *v;
     return o.str();
   };
+  // The deepest overlap over the cycles that recorded it (all, for a run begun after it was).
+  double recorded_from = std::numeric_limits<double>::quiet_NaN(), deepest_recorded = 0.0;
+  for (const CycleRecord& r : run.cycles) {
+    if (std::isnan(r.deepest_overlap)) continue;
+    if (std::isnan(recorded_from)) recorded_from = static_cast<double>(r.cycle);
+    deepest_recorded = std::max(deepest_recorded, r.deepest_overlap);
+  }
   const double cycles = static_cast<double>(states.size());
   const double wall = run.wall_seconds;
   std::ostringstream row;
@@ -197,11 +204,13 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
       << opt(c.c1) << ',' << opt(c.c2) << ',' << opt(c.c4) << ',' << finite_or_empty(w.peak_fraction) << ','
       << w.class_share << ',' << phase << ','
       << (verdict.settled ? "yes" : "no") << ',' << '"' << verdict.reason << '"' << ',' << p.settle.window << ','
-      << (cycles > 0 ? wall / cycles : 0.0) << ',' << diag.deepest_overlap << ',' << diag.floor_kicks << ','
-      << diag.tc_elastic << ',' << scene.seed << ',' << build_commit() << ',' << '"' << machine_class() << '"';
+      << (cycles > 0 ? wall / cycles : 0.0) << ',' << diag.deepest_overlap << ','
+      << finite_or_empty(recorded_from) << ',' << (std::isnan(recorded_from) ? "" : finite_or_empty(deepest_recorded))
+      << ',' << diag.floor_kicks << ',' << diag.tc_elastic << ',' << scene.seed << ',' << build_commit() << ',' << '"' << machine_class() << '"';
   return {"panel,gamma,f_star,particles,box,cycles,wall_s,collisions_per_particle_per_cycle,lambda,lambda_star,"
           "q2,q4,q6,contrast,pattern,period,layer_flight_period,c1,c2,c4,peak_fraction,class_share,strongest_phase,"
-          "settled,settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,floor_kicks,tc_elastic,seed,commit,"
+          "settled,settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,overlap_recorded_from,"
+          "deepest_overlap_recorded,floor_kicks,tc_elastic,seed,commit,"
           "machine",
           row.str()};
 }

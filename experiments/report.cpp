@@ -131,16 +131,26 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
   if (!ours.has("deepest_overlap")) return;  // a summary written before these columns
   md << "Robustness over each whole run (from the checkpoint's diagnostics; the bound is 1e-9 D, DESIGN.md "
         "section 6):\n\n"
-     << "| panel | cycles | deepest overlap at a contact (D) | rebound-floor kicks | contacts made elastic (TC) |\n"
-     << "|---|---|---|---|---|\n";
-  double deepest = 0.0;
+     << "| panel | cycles | deepest overlap at a contact (D) | recorded per cycle from cycle | deepest since (D) "
+        "| rebound-floor kicks | contacts made elastic (TC) |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  const bool per_cycle = ours.has("deepest_overlap_recorded");
+  const auto cell_or_dash = [&](std::size_t r, const char* column) {
+    return per_cycle && !ours.cell(r, column).empty() ? ours.cell(r, column) : std::string("—");
+  };
+  double deepest = 0.0, deepest_recorded = 0.0;
   for (std::size_t r = 0; r < ours.rows(); ++r) {
     deepest = std::max(deepest, ours.number(r, "deepest_overlap"));
+    if (cell_or_dash(r, "deepest_overlap_recorded") != "—")
+      deepest_recorded = std::max(deepest_recorded, ours.number(r, "deepest_overlap_recorded"));
     md << "| " << ours.cell(r, "panel") << " | " << ours.cell(r, "cycles") << " | " << ours.cell(r, "deepest_overlap")
+       << " | " << cell_or_dash(r, "overlap_recorded_from") << " | " << cell_or_dash(r, "deepest_overlap_recorded")
        << " | " << ours.cell(r, "floor_kicks") << " | " << ours.cell(r, "tc_elastic") << " |\n";
   }
-  md << "\nDeepest of all: " << deepest << " D" << (deepest <= 1e-9 ? ", within the bound" : ", **beyond the bound**")
-     << ".\n\n";
+  const auto verdict = [](double d) { return d <= 1e-9 ? ", within the bound" : ", **beyond the bound**"; };
+  md << "\nDeepest of all, over whole runs: " << deepest << " D" << verdict(deepest);
+  if (per_cycle) md << "; over the cycles recorded per cycle: " << deepest_recorded << " D" << verdict(deepest_recorded);
+  md << ". Per-cycle values: the `deepest_overlap` column of `" << dir << "/runs/PANEL/cycles.csv`.\n\n";
 }
 
 // Panel -> "squares, f/2, settled" (or "..., not settled") from a summary.csv; empty if it is absent.

@@ -96,6 +96,7 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     for (const auto& field : EventCounts::fields)
       f.set_attribute("/", std::string("count_") + field.name, sim.counts().*field.member);
     f.set_attribute("/", "deepest_overlap", sim.diagnostics().deepest_overlap);
+    f.set_attribute("/", "deepest_in_window", sim.diagnostics().deepest_in_window);
     f.set_attribute("/", "pair_virial", sim.diagnostics().pair_virial);
     f.set_attribute("/", "floor_kicks", sim.diagnostics().floor_kicks);
     f.set_attribute("/", "tc_elastic", sim.diagnostics().tc_elastic);
@@ -108,6 +109,8 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     for (const auto& field : EventCounts::fields)
       f.write_dataset<std::uint64_t>(std::string("/cycles/") + field.name,
                                      column<std::uint64_t>(rows, [&](auto& r) { return r.counts.*field.member; }), {m});
+    f.write_dataset<double>("/cycles/deepest_overlap",
+                            column<double>(rows, [](auto& r) { return r.deepest_overlap; }), {m});
     if (extra) extra(f);
     f.close();
   });
@@ -180,8 +183,11 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
   std::vector<std::vector<std::uint64_t>> cc;
   for (const auto& field : EventCounts::fields)
     cc.push_back(f.read_dataset<std::uint64_t>(std::string("/cycles/") + field.name).values);
+  // Checkpoints written before the per-cycle overlap was recorded lack it: NaN there.
+  const auto deepest = f.has("/cycles/deepest_overlap") ? f.read_dataset<double>("/cycles/deepest_overlap").values
+                                                        : std::vector<double>(cyc.size(), CycleRecord{}.deepest_overlap);
   for (std::size_t r = 0; r < cyc.size(); ++r) {
-    CycleRecord row{cyc[r], ct[r], cw[r], {}};
+    CycleRecord row{cyc[r], ct[r], cw[r], {}, deepest[r]};
     for (std::size_t k = 0; k < cc.size(); ++k) row.counts.*EventCounts::fields[k].member = cc[k][r];
     record.cycles.push_back(row);
   }
@@ -194,6 +200,7 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
 Diagnostics read_diagnostics(const H5File& f) {
   Diagnostics diag;
   diag.deepest_overlap = f.read_attribute<double>("/", "deepest_overlap");
+  if (f.has_attribute("/", "deepest_in_window")) diag.deepest_in_window = f.read_attribute<double>("/", "deepest_in_window");
   diag.pair_virial = f.read_attribute<double>("/", "pair_virial");
   diag.floor_kicks = f.read_attribute<std::uint64_t>("/", "floor_kicks");
   diag.tc_elastic = f.read_attribute<std::uint64_t>("/", "tc_elastic");

@@ -6,6 +6,7 @@
 // counters and diagnostics, and the caller's run record (cycle log rows).
 // Written atomically: write, fsync, rename (atomic_file.hpp).
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct CycleRecord {
   double time = 0.0;       // sqrt(D/g)
   double wall_seconds = 0.0;
   EventCounts counts;      // cumulative
+  // D, the deepest overlap at a contact in this cycle; NaN for cycles of a
+  // checkpoint written before it was recorded.
+  double deepest_overlap = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct RunRecord {

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -71,15 +72,18 @@ std::string cycles_csv(const RunRecord& record, double period) {
   out.precision(10);
   out << "# one row per drive cycle; time in sqrt(D/g), counts are events in that cycle\n"
       << "# drive period T = " << period << "\n"
+      << "# deepest_overlap: D, at a contact in that cycle (empty: a cycle run before it was recorded)\n"
       << "cycle,time,wall_s";
   for (const auto& field : EventCounts::fields) out << ',' << field.name;
-  out << '\n';
+  out << ",deepest_overlap\n";
   EventCounts before;
   double wall_before = 0.0;
   for (const CycleRecord& r : record.cycles) {
     const EventCounts in_cycle = r.counts - before;
     out << r.cycle << ',' << r.time << ',' << r.wall_seconds - wall_before;
     for (const auto& field : EventCounts::fields) out << ',' << in_cycle.*field.member;
+    out << ',';
+    if (!std::isnan(r.deepest_overlap)) out << r.deepest_overlap;
     out << '\n';
     before = r.counts;
     wall_before = r.wall_seconds;
@@ -122,7 +126,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, const Observe
     if (s % per_cycle == 0) {
       const std::int64_t cycle = s / per_cycle;
       record.wall_seconds = wall();
-      record.cycles.push_back({cycle, t, record.wall_seconds, sim->counts()});
+      record.cycles.push_back({cycle, t, record.wall_seconds, sim->counts(), sim->close_overlap_window()});
       if (scene.checkpoint_every > 0 && cycle % scene.checkpoint_every == 0 && s != last_sample)
         write_outputs(options, *sim, record);
     }

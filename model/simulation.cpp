@@ -176,6 +176,7 @@ void Simulation::record(const ContactOutcome& outcome, bool elastic, double over
   if (outcome.floored) ++diagnostics_.floor_kicks;
   if (elastic) ++diagnostics_.tc_elastic;
   diagnostics_.deepest_overlap = std::max(diagnostics_.deepest_overlap, overlap);
+  diagnostics_.deepest_in_window = std::max(diagnostics_.deepest_in_window, overlap);
 }
 
 void Simulation::apply_pair(std::size_t i, std::size_t j) {

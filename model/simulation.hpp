@@ -12,6 +12,7 @@
 // cell order, so that the candidates of a prediction lie close in memory. It
 // changes indices, not states; Particle::id keeps each sphere's identity.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "model/cell_grid.hpp"
@@ -56,6 +57,7 @@ struct EventCounts {
 // What the regularisations did, and how deep any overlap was found at a contact.
 struct Diagnostics {
   double deepest_overlap = 0.0;   // D, the largest overlap seen at any contact
+  double deepest_in_window = 0.0; // D, the same since the window last closed (the runner's cycle)
   double pair_virial = 0.0;       // sum over pair contacts of r_12 . J_1 (m D sqrt(gD)): pressure
   std::uint64_t floor_kicks = 0;  // contacts whose rebound the floor lifted
   std::uint64_t tc_elastic = 0;   // contacts made elastic by the TC rule
@@ -95,6 +97,8 @@ class Simulation {
   [[nodiscard]] std::vector<Vec3> velocities_at(double t) const;
   // The deepest overlap now, sphere-sphere or sphere-boundary, by a scan of neighbour cells.
   [[nodiscard]] double deepest_overlap_now() const;
+  // The deepest overlap at a contact since the last call (or the start), and a new window.
+  double close_overlap_window() { return std::exchange(diagnostics_.deepest_in_window, 0.0); }
 
  private:
   void build_grid();

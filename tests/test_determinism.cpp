@@ -3,6 +3,7 @@
 // request as from SIGINT) ends bit for bit where the uninterrupted run ends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -103,6 +104,16 @@ void expect_stop_and_resume_equal_straight(const Scene& scene, std::int64_t stop
   EXPECT_EQ(static_cast<std::int64_t>(rest.record.cycles.size()), scene.cycles);
   EXPECT_EQ(rest.counts.all(), straight.counts.all());
   expect_same_checkpoint_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+  // Each cycle's deepest overlap, the interrupted cycle's included; together, the whole run's.
+  ASSERT_EQ(rest.record.cycles.size(), straight.record.cycles.size());
+  double deepest = 0.0;
+  for (std::size_t k = 0; k < straight.record.cycles.size(); ++k) {
+    const double a = straight.record.cycles[k].deepest_overlap, b = rest.record.cycles[k].deepest_overlap;
+    EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "cycle " << k << ": " << a << " straight, " << b << " resumed";
+    deepest = std::max(deepest, a);
+  }
+  EXPECT_EQ(deepest, straight.diagnostics.deepest_overlap);
+  EXPECT_GT(deepest, 0.0);
 }
 
 TEST(Determinism, TwentyCyclesStraightEqualTenCheckpointResumeTen) {
