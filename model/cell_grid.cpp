@@ -49,6 +49,14 @@ std::int32_t CellGrid::cell_of(const Vec3& r) const {
                clamp_floor((r.z() - z_floor_) / side_z_, nz_));
 }
 
+bool CellGrid::holds(std::int32_t cell, const Vec3& r, double slack) const {
+  const Vec3 lo = r - Vec3::Constant(slack), hi = r + Vec3::Constant(slack);
+  const auto [cx, cy, cz] = coords(cell);
+  const auto [lx, ly, lz] = coords(cell_of(lo));
+  const auto [hx, hy, hz] = coords(cell_of(hi));
+  return lx <= cx && cx <= hx && ly <= cy && cy <= hy && lz <= cz && cz <= hz;
+}
+
 bool CellGrid::wraps(std::int32_t cell, Direction d) const {
   if (!periodic_) return false;
   const auto [cx, cy, cz] = coords(cell);

@@ -36,6 +36,9 @@ class CellGrid {
   static CellGrid periodic_cube(double box, double min_side, std::size_t particles);
 
   [[nodiscard]] std::int32_t cell_of(const Vec3& r) const;
+  // Whether r, moved by up to `slack` along each axis, can lie in `cell` (the
+  // outer layers and columns extend outward, as in cell_of).
+  [[nodiscard]] bool holds(std::int32_t cell, const Vec3& r, double slack) const;
   [[nodiscard]] std::array<std::int32_t, 3> coords(std::int32_t cell) const {
     return {cell % nx_, (cell / nx_) % ny_, cell / (nx_ * ny_)};
   }

@@ -72,6 +72,7 @@ class Simulation {
              EventCounts counts, Diagnostics diagnostics, double next_reorder);
 
   static constexpr double reorder_interval = 5.0;  // sqrt(D/g), about one drive cycle of the paper
+  static constexpr double restore_cell_slack = 1e-9;  // D: a sphere on a cell face may sit a hair past it
 
   // Processes every event with time <= t, then sets the clock to t.
   void run_until(double t);

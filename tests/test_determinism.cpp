@@ -161,5 +161,20 @@ TEST(Determinism, ResumeUnderAnotherSceneIsRefused) {
   EXPECT_THROW(run_scene(s, {tmp.str("run"), true, false, {}}), std::runtime_error);
 }
 
+// Every sphere of a mid-run state is in its stored cell; one that is not (as in
+// a checkpoint of another grid layout) is refused, not silently resumed.
+TEST(Determinism, RestoreRefusesASphereOutsideItsStoredCell) {
+  const Scene s = determinism_scene(1);
+  Simulation sim(s, make_initial_layer(s));
+  sim.run_until(0.6 * s.period());
+  const auto restore = [&](Particles ps) {
+    return Simulation(s, std::move(ps), sim.events(), sim.time(), sim.counts(), sim.diagnostics(), sim.next_reorder());
+  };
+  EXPECT_NO_THROW(restore(sim.particles()));
+  Particles moved = sim.particles();
+  moved[17].cell = sim.grid().neighbour(moved[17].cell, CellGrid::x_up);
+  EXPECT_THROW(restore(moved), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace granular
