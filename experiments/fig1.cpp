@@ -306,7 +306,7 @@ int run_panel(const std::string& scene_panel, const Preset& p, const std::string
   Diagnostics diag;  // over the whole run, from its latest checkpoint
   if (std::filesystem::exists(cp)) {
     const H5File f = H5File::open_read(cp);
-    if (run.cycles.empty()) run.wall_seconds = f.read_attribute<double>("/", "wall_seconds");  // not run here
+    if (run.cycles.empty()) run = read_run_record(f);  // not run here
     diag = read_diagnostics(f);
   }
   const PanelOutputs out = write_panel(panel, scene, record, verdict, run, diag, p);

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -138,18 +139,20 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
   const auto cell_or_dash = [&](std::size_t r, const char* column) {
     return per_cycle && !ours.cell(r, column).empty() ? ours.cell(r, column) : std::string("—");
   };
-  double deepest = 0.0, deepest_recorded = 0.0;
+  double deepest = 0.0;
+  std::optional<double> deepest_recorded;  // over the panels that recorded it per cycle
   for (std::size_t r = 0; r < ours.rows(); ++r) {
     deepest = std::max(deepest, ours.number(r, "deepest_overlap"));
     if (cell_or_dash(r, "deepest_overlap_recorded") != "—")
-      deepest_recorded = std::max(deepest_recorded, ours.number(r, "deepest_overlap_recorded"));
+      deepest_recorded = std::max(deepest_recorded.value_or(0.0), ours.number(r, "deepest_overlap_recorded"));
     md << "| " << ours.cell(r, "panel") << " | " << ours.cell(r, "cycles") << " | " << ours.cell(r, "deepest_overlap")
        << " | " << cell_or_dash(r, "overlap_recorded_from") << " | " << cell_or_dash(r, "deepest_overlap_recorded")
        << " | " << ours.cell(r, "floor_kicks") << " | " << ours.cell(r, "tc_elastic") << " |\n";
   }
   const auto verdict = [](double d) { return d <= 1e-9 ? ", within the bound" : ", **beyond the bound**"; };
   md << "\nDeepest of all, over whole runs: " << deepest << " D" << verdict(deepest);
-  if (per_cycle) md << "; over the cycles recorded per cycle: " << deepest_recorded << " D" << verdict(deepest_recorded);
+  if (deepest_recorded)
+    md << "; over the cycles recorded per cycle: " << *deepest_recorded << " D" << verdict(*deepest_recorded);
   md << ". Per-cycle values: the `deepest_overlap` column of `" << dir << "/runs/PANEL/cycles.csv`.\n\n";
 }
 

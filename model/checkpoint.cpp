@@ -1,5 +1,6 @@
 #include "model/checkpoint.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 #include "model/atomic_file.hpp"
@@ -174,6 +175,12 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
     counts.*field.member = f.read_attribute<std::uint64_t>("/", std::string("count_") + field.name);
   const Diagnostics diag = read_diagnostics(f);
 
+  return {Simulation(scene, std::move(ps), std::move(events), f.read_attribute<double>("/", "time"), counts, diag,
+                     f.read_attribute<double>("/", "next_reorder")),
+          read_run_record(f)};
+}
+
+RunRecord read_run_record(const H5File& f) {
   RunRecord record;
   record.wall_seconds = f.read_attribute<double>("/", "wall_seconds");
   record.next_sample = f.read_attribute<std::int64_t>("/", "next_sample");
@@ -186,21 +193,25 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
   // Checkpoints written before the per-cycle overlap was recorded lack it: NaN there.
   const auto deepest = f.has("/cycles/deepest_overlap") ? f.read_dataset<double>("/cycles/deepest_overlap").values
                                                         : std::vector<double>(cyc.size(), CycleRecord{}.deepest_overlap);
+  require(ct.size() == cyc.size() && cw.size() == cyc.size() && deepest.size() == cyc.size(), f.path(),
+          "a /cycles dataset has the wrong length");
+  for (const auto& counts : cc) require(counts.size() == cyc.size(), f.path(), "a /cycles count has the wrong length");
   for (std::size_t r = 0; r < cyc.size(); ++r) {
     CycleRecord row{cyc[r], ct[r], cw[r], {}, deepest[r]};
     for (std::size_t k = 0; k < cc.size(); ++k) row.counts.*EventCounts::fields[k].member = cc[k][r];
     record.cycles.push_back(row);
   }
-
-  return {Simulation(scene, std::move(ps), std::move(events), f.read_attribute<double>("/", "time"), counts, diag,
-                     f.read_attribute<double>("/", "next_reorder")),
-          std::move(record)};
+  return record;
 }
 
 Diagnostics read_diagnostics(const H5File& f) {
   Diagnostics diag;
   diag.deepest_overlap = f.read_attribute<double>("/", "deepest_overlap");
-  if (f.has_attribute("/", "deepest_in_window")) diag.deepest_in_window = f.read_attribute<double>("/", "deepest_in_window");
+  // Absent from checkpoints written before it was recorded: unknown, so that the
+  // cycle in progress is not reported as if it had been watched whole.
+  diag.deepest_in_window = f.has_attribute("/", "deepest_in_window")
+                               ? f.read_attribute<double>("/", "deepest_in_window")
+                               : std::numeric_limits<double>::quiet_NaN();
   diag.pair_virial = f.read_attribute<double>("/", "pair_virial");
   diag.floor_kicks = f.read_attribute<std::uint64_t>("/", "floor_kicks");
   diag.tc_elastic = f.read_attribute<std::uint64_t>("/", "tc_elastic");

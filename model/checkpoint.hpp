@@ -48,5 +48,7 @@ struct Restored {
 // The diagnostics of an open checkpoint alone (the deepest overlap and what the
 // regularisations did, over the whole run), without restoring the run.
 [[nodiscard]] Diagnostics read_diagnostics(const H5File& checkpoint);
+// Its cycle log and wall time, likewise.
+[[nodiscard]] RunRecord read_run_record(const H5File& checkpoint);
 
 }  // namespace granular

@@ -28,10 +28,11 @@ PlatePrediction predict_plate(double t0, double z, double vz, double radius, con
   double tau = 0.0;
   for (int step = 0; step < plate_step_budget; ++step) {
     const PlateGap now = step == 0 ? start : plate_gap(t0, z, vz, radius, drive, tau);
-    const double gap = std::max(now.gap, 0.0);  // inside by round-off: touching
-    if (step > 0 && gap <= plate_contact_tolerance && now.rate <= 0.0) return {tau, true};
-    const double advance = (now.rate + std::sqrt(now.rate * now.rate + 2.0 * curvature_bound * gap)) /
-                           curvature_bound;
+    if (step > 0 && now.gap <= plate_contact_tolerance && now.rate <= 0.0) return {tau, true};
+    // Outside, or inside with a lower bound that clears the surface: to its
+    // (second) root. Inside with one that does not: to its apex.
+    const double disc = now.rate * now.rate + 2.0 * curvature_bound * now.gap;
+    const double advance = disc >= 0.0 ? (now.rate + std::sqrt(disc)) / curvature_bound : now.rate / curvature_bound;
     if (advance <= 0.0) return {tau, true};  // touching and not opening
     tau += advance;
     if (tau > horizon) return {never, false};

@@ -13,15 +13,18 @@
 // but stays finite, so grazing contacts are found, never skipped. A contact is
 // accepted when the gap is within `contact_tolerance` and not opening.
 //
-// A sphere starting a hair inside the plate (round-off after a contact) and
-// moving away is not re-collided at once: inside, the gap counts as zero, and
-// the search waits for the rate to turn. Its next contact is its return to the
-// plate's surface (or, for a hop lower than its depth, its turn back, at a
-// shallower depth). The reference is the surface itself, never the depth of the
-// previous contact: the computed gap carries a round-off (the phase omega t
+// A sphere a hair inside the plate (h < 0: round-off after a contact) and
+// leaving is not re-collided at once, and its next contact is measured from the
+// plate's surface, never from the depth of the previous contact. From inside,
+// the same lower bound either clears the surface, and then h cannot come back
+// to zero before the bound's second root, which the same formula gives; or it
+// does not, and the step goes to the bound's apex, before which h is still
+// rising. So a hop that leaves the plate lands on its surface, and one lower
+// than its depth touches where it turns back, never deeper than it started.
+// Why the surface: the computed gap carries a round-off (the phase omega t
 // carries ulp(t), ~1e-12 D by t ~ 5000) as large as the tolerance, the first
-// sample under a threshold is biased low, and a reference taken from it would
-// ratchet a chattering sphere deeper at every hop.
+// sample under a threshold is biased low, and a reference taken from it
+// ratcheted a chattering sphere deeper at every hop.
 //
 // Returns the time of contact, or, when no contact happens before `horizon`, a
 // time with contact = false: +infinity, or the point where the step budget ran

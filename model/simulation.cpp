@@ -60,6 +60,8 @@ Simulation::Simulation(const Scene& scene, Particles particles, std::vector<Even
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     if (particles_[i].cell < 0 || static_cast<std::size_t>(particles_[i].cell) >= grid_.cells())
       throw std::runtime_error("restore: a sphere's cell is outside the scene's grid");
+    if (!particles_[i].position.allFinite() || !particles_[i].velocity.allFinite())
+      throw std::runtime_error("restore: sphere " + std::to_string(i) + " has a non-finite state");
     // A stored cell is where the sphere was at its stamp (it is brought there
     // whenever it changes cell). Anything else is a checkpoint of another grid layout.
     if (!grid_.holds(particles_[i].cell, particles_[i].position, restore_cell_slack))

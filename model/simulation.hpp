@@ -57,7 +57,7 @@ struct EventCounts {
 // What the regularisations did, and how deep any overlap was found at a contact.
 struct Diagnostics {
   double deepest_overlap = 0.0;   // D, the largest overlap seen at any contact
-  double deepest_in_window = 0.0; // D, the same since the window last closed (the runner's cycle)
+  double deepest_in_window = 0.0; // D, the same since the window last closed (the runner's cycle); NaN: unknown
   double pair_virial = 0.0;       // sum over pair contacts of r_12 . J_1 (m D sqrt(gD)): pressure
   std::uint64_t floor_kicks = 0;  // contacts whose rebound the floor lifted
   std::uint64_t tc_elastic = 0;   // contacts made elastic by the TC rule

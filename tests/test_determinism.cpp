@@ -90,7 +90,11 @@ TEST(Determinism, SamplingDoesNotChangeTheRun) {
 // and resumed from its checkpoint; both must end in the same bits.
 void expect_stop_and_resume_equal_straight(const Scene& scene, std::int64_t stop_at) {
   TempFolder tmp;
-  const RunResult straight = run_scene(scene, {tmp.str("straight"), false, false, {}});
+  double window_at_stop = -1.0;  // the straight run's deepest overlap in the cycle in progress at stop_at
+  const RunResult straight =
+      run_scene(scene, {tmp.str("straight"), false, false, {}}, [&](const Simulation& sim, std::int64_t sample, double) {
+        if (sample == stop_at) window_at_stop = sim.diagnostics().deepest_in_window;
+      });
   ASSERT_EQ(straight.status, RunStatus::finished);
   const std::string folder = tmp.str("stopped");
   const RunResult part = run_scene(scene, {folder, false, false, {}}, [&](const Simulation&, std::int64_t sample, double) {
@@ -98,6 +102,11 @@ void expect_stop_and_resume_equal_straight(const Scene& scene, std::int64_t stop
   });
   clear_stop();
   ASSERT_EQ(part.status, RunStatus::interrupted);
+  if (stop_at % scene.samples_per_cycle != 0) {  // mid-cycle: the window in progress is checkpointed
+    const double saved = H5File::open_read(checkpoint_path(folder)).read_attribute<double>("/", "deepest_in_window");
+    EXPECT_GT(saved, 0.0);
+    EXPECT_EQ(std::memcmp(&saved, &window_at_stop, sizeof saved), 0) << saved << " saved, " << window_at_stop;
+  }
   EXPECT_EQ(static_cast<std::int64_t>(part.record.cycles.size()), stop_at / scene.samples_per_cycle);
   const RunResult rest = run_scene(scene, {folder, true, false, {}});
   ASSERT_EQ(rest.status, RunStatus::finished);

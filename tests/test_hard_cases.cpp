@@ -86,15 +86,19 @@ TEST(HardCases, BallCarriedOnTheRisingPlateLateInARunNeverSinksIntoIt) {
   Particle p = testing::sphere(Vec3(1.5, 1.5, d.height(lowest) + 0.5), Vec3(0, 0, d.velocity(lowest)));
   p.time = lowest;
   Simulation sim(s, {p}, lowest);
+  // The rebound floor bounds the chatter at (1 + Gamma) g / (2 floor) contacts
+  // per unit time; twice that per sample of T / 64.
   const double rate_bound = (1.0 + s.gamma) / (2.0 * s.contact.min_rebound_speed);
-  const auto budget = static_cast<std::uint64_t>(2.0 * rate_bound * T);
+  const auto budget = static_cast<std::uint64_t>(2.0 * rate_bound * T / 64);
   for (int k = 1; k <= 32; ++k) {
     ASSERT_TRUE(run_within_budget(sim, lowest + k * T / 64, budget)) << "stalled at sample " << k;
     const Vec3 r = sim.positions_at(sim.time())[0];
     ASSERT_GE(r.z() - 0.5 - d.height(sim.time()), -overlap_limit) << "below the plate at t = " << sim.time();
   }
   EXPECT_GT(sim.counts().plate, 10000u);  // it does chatter
-  EXPECT_LE(sim.diagnostics().deepest_overlap, overlap_limit);
+  // About three times the gap's round-off here, A ulp(omega t) ~ 3e-12 D; the old
+  // rule's ratchet, ~6e-13 D a hop, passed it within a few dozen hops.
+  EXPECT_LE(sim.diagnostics().deepest_overlap, 1e-11);
   expect_sound(sim);
   RecordProperty("plate_contacts", static_cast<int>(sim.counts().plate));
   char deepest[32];

@@ -489,7 +489,7 @@ TEST(PredictPlate, StartingAHairInsideAndLeavingIsNeitherRecollidedNorLetDeeper)
     PlateState s;
     s.radius = 0.495 + 0.01 * unit(rng);
     s.drive = PlateDrive::from_gamma_frequency(8.0 * unit(rng), 0.05 + 0.95 * unit(rng));
-    s.t0 = i % 2 == 0 ? 200.0 * unit(rng) : 1e4 + 9e4 * unit(rng);  // early and late in a run
+    s.t0 = i % 2 == 0 ? 200.0 * unit(rng) : 1e3 + 1.9e4 * unit(rng);  // early, and as late as a paper run
     const double h0 = -log_uniform(rng, 1e-15, 1e-12);
     const double rate = log_uniform(rng, 1e-9, 1.0);
     s.z = s.drive.height(s.t0) + s.radius + h0;
@@ -516,10 +516,9 @@ TEST(PredictPlate, StartingAHairInsideAndLeavingIsNeitherRecollidedNorLetDeeper)
     const double gap = double(plate_gap_ld(s, a.p.time));
     // As in check_plate_kind: the gap as a double is known to +-delta only.
     const double delta = gap_round_off(s, tau_bound);
-    // Never after the root, unless by the gap's round-off: returning at the slow
-    // rate it left with, the last step (taken on one evaluation of the gap,
-    // accepted on another) can land past the root by twice the round-off.
-    EXPECT_TRUE(a.p.time - tstar <= 1e-12 * std::max(1.0, tstar) || gap >= -2.0 * delta)
+    // Never after the root, unless by the gap's round-off (as in check_plate_kind);
+    // the old rule, measured from the start depth, landed down to h_start.
+    EXPECT_TRUE(a.p.time - tstar <= 1e-12 * std::max(1.0, tstar) || gap >= -delta)
         << "state " << i << ": late by " << a.p.time - tstar << ", inside the plate by " << -gap;
     EXPECT_GE(gap, -1e-9) << "state " << i << ": below the plate";
     EXPECT_TRUE(std::abs(a.p.time - tstar) <= 1e-9 || gap <= plate_contact_tolerance + delta)
@@ -531,31 +530,39 @@ TEST(PredictPlate, StartingAHairInsideAndLeavingIsNeitherRecollidedNorLetDeeper)
 }
 
 // A hop lower than its depth never reaches the surface: it touches where it
-// turns back (h' = 0), shallower than it started, never at once.
+// turns back (h' = 0, at rate / a for a relative deceleration a), no deeper
+// than it started, never at once. Early in a run, where the gap's round-off
+// (~1e-13 D) is far below the depths drawn.
 TEST(PredictPlate, AHopLowerThanItsStartDepthTouchesWhereItTurnsBack) {
   std::mt19937_64 rng(4747);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int i = 0; i < 200; ++i) {
+  int drawn = 0;
+  for (int i = 0; i < 400; ++i) {
     PlateState s;
     s.radius = 0.5;
     s.drive = PlateDrive::from_gamma_frequency(8.0 * unit(rng), 0.05 + 0.95 * unit(rng));
-    s.t0 = 1e4 * unit(rng);
-    const double h0 = -log_uniform(rng, 1e-12, 1e-10);
+    s.t0 = 200.0 * unit(rng);
+    const double h0 = -log_uniform(rng, 1e-11, 1e-9);
     s.z = s.drive.height(s.t0) + s.radius + h0;
-    // Relative acceleration g + a_plate at least g/2, and a hop of at most h0 / 100.
+    // A relative deceleration a = g + a_plate of at least g/2, and a hop of h0 / 100.
     const double a_rel = gravity + s.drive.acceleration(s.t0);
     if (a_rel < 0.5 * gravity) continue;
+    ++drawn;
     const double rate = std::sqrt(2.0 * a_rel * -h0 / 100.0);
     s.vz = s.drive.velocity(s.t0) + rate;
     const PlatePrediction p = predict_plate(s.t0, s.z, s.vz, s.radius, s.drive, inf);
     ASSERT_TRUE(p.contact) << "state " << i;
-    EXPECT_GT(p.time, 0.0) << "state " << i;
+    // The turn within 1e-4 of it: a changes by omega tau ~ 1e-6 relative over the hop.
+    const double turn = rate / a_rel;
+    EXPECT_NEAR(p.time, turn, 1e-4 * turn) << "state " << i << ": not at the turn";
     // The state as stored, not as drawn: placing z next to the plate has the gap's round-off.
     const double h_start = double(plate_gap_ld(s, 0)), h = double(plate_gap_ld(s, p.time));
     const double round_off = gap_round_off(s, p.time);
     EXPECT_GE(h, h_start - round_off) << "state " << i << ": let deeper";
-    EXPECT_LE(h, plate_contact_tolerance + round_off) << "state " << i << ": not a touch";
+    EXPECT_LE(h, 0.0) << "state " << i << ": a hop lower than its depth came out";
+    EXPECT_LT(round_off, 0.1 * -h0) << "state " << i << ": the round-off hides the depth";
   }
+  EXPECT_GT(drawn, 100);
 }
 
 // =================================================================== cell grid
