@@ -27,9 +27,10 @@ TEST(HardCases, BallRestingOnThePlateAtGammaHalfForHundredCycles) {
   const double T = s.period();
   // The rebound floor bounds the chatter at (1 + Gamma) g / (2 floor) contacts per unit time.
   const double rate_bound = (1.0 + s.gamma) / (2.0 * s.contact.min_rebound_speed);
-  const auto budget = static_cast<std::uint64_t>(2.0 * rate_bound * 100 * T);
+  const auto budget = static_cast<std::uint64_t>(2.0 * rate_bound * 100 * T);  // the whole run
+  const auto per_sample = static_cast<std::uint64_t>(2.0 * rate_bound * T / 64);
   for (int k = 1; k <= 100 * 64; ++k) {
-    ASSERT_TRUE(run_within_budget(sim, k * T / 64, budget)) << "stalled at sample " << k;
+    ASSERT_TRUE(run_within_budget(sim, k * T / 64, per_sample)) << "stalled at sample " << k;
     const Vec3 r = sim.positions_at(sim.time())[0];
     ASSERT_GE(r.z() - 0.5 - sim.drive().height(sim.time()), -overlap_limit) << "below the plate at t = " << sim.time();
   }
