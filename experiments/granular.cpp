@@ -7,6 +7,8 @@
 //   granular pattern DIR [--window W]
 //                                 the pattern of a run made with --record, over its last W cycles
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -77,25 +79,32 @@ int run(const std::string& path, const std::string& out, bool resume, bool quiet
 int summary(const std::string& folder, std::int64_t from) {
   const H5File f = H5File::open_read(checkpoint_path(folder));
   const Scene scene = parse_scene(f.read_attribute<std::string>("/", "scene"), folder);
-  const auto cycle = f.read_dataset<std::int64_t>("/cycles/cycle").values;
-  const auto wall = f.read_dataset<double>("/cycles/wall_seconds").values;
-  if (cycle.empty() || cycle.back() <= from) throw std::runtime_error("summary: no cycles after --from");
+  const std::vector<CycleRecord> rows = read_run_record(f).cycles;
+  if (rows.empty() || rows.back().cycle <= from) throw std::runtime_error("summary: no cycles after --from");
   const std::size_t first = static_cast<std::size_t>(std::max<std::int64_t>(from, 1) - 1);
-  const std::size_t last = cycle.size() - 1;
+  const std::size_t last = rows.size() - 1;
   const double cycles = static_cast<double>(last - first);
-  EventCounts mean;  // over the cycles first+1 .. last, as the difference of cumulative counts
+  // Over the cycles first+1 .. last, as the difference of cumulative counts.
+  const EventCounts mean = rows[last].counts - rows[first].counts;
   std::printf("run %s: P = %lld, Gamma = %g, f* = %g; %lld cycles, %.0f s wall in all\n", folder.c_str(),
-              static_cast<long long>(scene.particles), scene.gamma, scene.f_star, static_cast<long long>(cycle.back()),
-              wall.back());
-  std::printf("per cycle over cycles %lld..%lld:", static_cast<long long>(cycle[first] + 1),
-              static_cast<long long>(cycle[last]));
-  for (const auto& field : EventCounts::fields) {
-    const auto counts = f.read_dataset<std::uint64_t>(std::string("/cycles/") + field.name).values;
-    mean.*field.member = counts[last] - counts[first];
+              static_cast<long long>(scene.particles), scene.gamma, scene.f_star,
+              static_cast<long long>(rows.back().cycle), rows.back().wall_seconds);
+  std::printf("per cycle over cycles %lld..%lld:", static_cast<long long>(rows[first].cycle + 1),
+              static_cast<long long>(rows[last].cycle));
+  for (const auto& field : EventCounts::fields)
     std::printf(" %s %.0f", field.name, static_cast<double>(mean.*field.member) / cycles);
-  }
   std::printf("\ncontacts per particle per cycle %.2f; wall %.2f s per cycle\n",
-              mean.contacts_per_particle(scene.particles) / cycles, (wall[last] - wall[first]) / cycles);
+              mean.contacts_per_particle(scene.particles) / cycles,
+              (rows[last].wall_seconds - rows[first].wall_seconds) / cycles);
+  double deepest = 0.0;
+  int recorded = 0;
+  for (std::size_t k = first + 1; k <= last; ++k) {
+    if (std::isnan(rows[k].deepest_overlap)) continue;
+    deepest = std::max(deepest, rows[k].deepest_overlap);
+    ++recorded;
+  }
+  if (recorded > 0)
+    std::printf("deepest overlap at a contact over these cycles: %.3e D (%d of them recorded it)\n", deepest, recorded);
   const Diagnostics diag = read_diagnostics(f);
   std::printf("deepest overlap at a contact %.3e D; rebound-floor kicks %llu; TC elastic %llu (whole run)\n",
               diag.deepest_overlap, static_cast<unsigned long long>(diag.floor_kicks),
