@@ -29,6 +29,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -93,6 +94,13 @@ std::string finite_or_empty(double value) {
   if (std::isfinite(value)) o << value;
   return o.str();
 }
+
+// The columns of a panel's row and of summary.csv, in order.
+constexpr const char* panel_columns =
+    "panel,gamma,f_star,particles,box,cycles,wall_s,collisions_per_particle_per_cycle,lambda,lambda_star,"
+    "q2,q4,q6,contrast,pattern,period,layer_flight_period,c1,c2,c4,peak_fraction,class_share,strongest_phase,"
+    "settled,settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,overlap_recorded_from,"
+    "deepest_overlap_recorded,floor_kicks,tc_elastic,seed,commit,machine";
 
 struct PanelOutputs {
   std::string row_header, row;
@@ -207,12 +215,7 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
       << (cycles > 0 ? wall / cycles : 0.0) << ',' << diag.deepest_overlap << ','
       << finite_or_empty(recorded_from) << ',' << (std::isnan(recorded_from) ? "" : finite_or_empty(deepest_recorded))
       << ',' << diag.floor_kicks << ',' << diag.tc_elastic << ',' << scene.seed << ',' << build_commit() << ',' << '"' << machine_class() << '"';
-  return {"panel,gamma,f_star,particles,box,cycles,wall_s,collisions_per_particle_per_cycle,lambda,lambda_star,"
-          "q2,q4,q6,contrast,pattern,period,layer_flight_period,c1,c2,c4,peak_fraction,class_share,strongest_phase,"
-          "settled,settle_reason,settle_window,wall_s_per_cycle,deepest_overlap,overlap_recorded_from,"
-          "deepest_overlap_recorded,floor_kicks,tc_elastic,seed,commit,"
-          "machine",
-          row.str()};
+  return {panel_columns, row.str()};
 }
 
 // One line of panel_PANEL.provenance: date, what happened, commit, machine.
@@ -327,23 +330,31 @@ int run_panel(const std::string& scene_panel, const Preset& p, const std::string
   return result.status == RunStatus::interrupted ? 130 : 0;
 }
 
+// summary.csv from the panels' rows, in panel_columns. A row written before a
+// column existed gets an empty cell there (its panel need not be analysed again
+// for it); a row with a column no longer written is refused.
 int table(const Preset& p) {
-  std::string header, body, missing;
+  const std::vector<std::string> columns = split_csv_line(panel_columns);
+  std::string body, missing;
   for (const std::string& panel : panels) {
-    std::ifstream in(join(p.out_dir, "panel_" + panel + ".row.csv"));
-    std::string h, r;
-    if (!std::getline(in, h) || !std::getline(in, r)) {
+    const std::string path = join(p.out_dir, "panel_" + panel + ".row.csv");
+    if (!std::filesystem::exists(path)) {
       missing += " " + panel;
       continue;
     }
-    if (!header.empty() && h != header)
-      throw std::runtime_error("panel " + panel + "'s row (panel_" + panel + ".row.csv) has other columns than " +
-                               "the panels before it: run `fig1 analyse " + panel + "` to rewrite it");
-    header = h;
-    body += r + "\n";
+    const CsvTable row = CsvTable::read(path);
+    for (const std::string& c : row.header())
+      if (std::find(columns.begin(), columns.end(), c) == columns.end())
+        throw std::runtime_error(path + " has the column '" + c + "', no longer written: run `fig1 analyse " + panel +
+                                 "` to rewrite it");
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const std::string cell = row.has(columns[k]) ? row.cell(0, columns[k]) : "";
+      body += (k ? "," : "") + (cell.find(',') != std::string::npos ? '"' + cell + '"' : cell);
+    }
+    body += "\n";
   }
   if (body.empty()) throw std::runtime_error("no panel of the " + p.name + " preset has been run yet");
-  write_text_atomically(join(p.out_dir, "summary.csv"), header + "\n" + body);
+  write_text_atomically(join(p.out_dir, "summary.csv"), std::string(panel_columns) + "\n" + body);
   std::printf("%s/summary.csv written%s\n", p.out_dir.c_str(),
               missing.empty() ? "" : ("; panels not yet run:" + missing).c_str());
   return 0;
