@@ -195,12 +195,7 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
     return o.str();
   };
   // The deepest overlap over the cycles that recorded it (all, for a run begun after it was).
-  double recorded_from = std::numeric_limits<double>::quiet_NaN(), deepest_recorded = 0.0;
-  for (const CycleRecord& r : run.cycles) {
-    if (std::isnan(r.deepest_overlap)) continue;
-    if (std::isnan(recorded_from)) recorded_from = static_cast<double>(r.cycle);
-    deepest_recorded = std::max(deepest_recorded, r.deepest_overlap);
-  }
+  const RecordedOverlap recorded = recorded_overlap(run.cycles);
   const double cycles = static_cast<double>(states.size());
   const double wall = run.wall_seconds;
   std::ostringstream row;
@@ -213,7 +208,8 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
       << w.class_share << ',' << phase << ','
       << (verdict.settled ? "yes" : "no") << ',' << '"' << verdict.reason << '"' << ',' << p.settle.window << ','
       << (cycles > 0 ? wall / cycles : 0.0) << ',' << diag.deepest_overlap << ','
-      << finite_or_empty(recorded_from) << ',' << (std::isnan(recorded_from) ? "" : finite_or_empty(deepest_recorded))
+      << (recorded.cycles ? std::to_string(recorded.first_cycle) : "") << ','
+      << (recorded.cycles ? finite_or_empty(recorded.deepest) : "")
       << ',' << diag.floor_kicks << ',' << diag.tc_elastic << ',' << scene.seed << ',' << build_commit() << ',' << '"' << machine_class() << '"';
   return {panel_columns, row.str()};
 }

@@ -8,9 +8,9 @@
 //                                 the pattern of a run made with --record, over its last W cycles
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <span>
 
 #include "model/hdf5_file.hpp"
 #include "model/provenance.hpp"
@@ -96,15 +96,10 @@ int summary(const std::string& folder, std::int64_t from) {
   std::printf("\ncontacts per particle per cycle %.2f; wall %.2f s per cycle\n",
               mean.contacts_per_particle(scene.particles) / cycles,
               (rows[last].wall_seconds - rows[first].wall_seconds) / cycles);
-  double deepest = 0.0;
-  int recorded = 0;
-  for (std::size_t k = first + 1; k <= last; ++k) {
-    if (std::isnan(rows[k].deepest_overlap)) continue;
-    deepest = std::max(deepest, rows[k].deepest_overlap);
-    ++recorded;
-  }
-  if (recorded > 0)
-    std::printf("deepest overlap at a contact over these cycles: %.3e D (%d of them recorded it)\n", deepest, recorded);
+  const RecordedOverlap recorded = recorded_overlap(std::span(rows).subspan(first + 1));
+  if (recorded.cycles > 0)
+    std::printf("deepest overlap at a contact over these cycles: %.3e D (%zu of them recorded it)\n",
+                recorded.deepest, recorded.cycles);
   const Diagnostics diag = read_diagnostics(f);
   std::printf("deepest overlap at a contact %.3e D; rebound-floor kicks %llu; TC elastic %llu (whole run)\n",
               diag.deepest_overlap, static_cast<unsigned long long>(diag.floor_kicks),

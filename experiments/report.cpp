@@ -143,7 +143,7 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
   std::optional<double> deepest_recorded;  // over the panels that recorded it per cycle
   for (std::size_t r = 0; r < ours.rows(); ++r) {
     deepest = std::max(deepest, ours.number(r, "deepest_overlap"));
-    if (cell_or_dash(r, "deepest_overlap_recorded") != "—")
+    if (per_cycle && !ours.cell(r, "deepest_overlap_recorded").empty())
       deepest_recorded = std::max(deepest_recorded.value_or(0.0), ours.number(r, "deepest_overlap_recorded"));
     md << "| " << ours.cell(r, "panel") << " | " << ours.cell(r, "cycles") << " | " << ours.cell(r, "deepest_overlap")
        << " | " << cell_or_dash(r, "overlap_recorded_from") << " | " << cell_or_dash(r, "deepest_overlap_recorded")

@@ -1,5 +1,7 @@
 #include "model/checkpoint.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -202,6 +204,16 @@ RunRecord read_run_record(const H5File& f) {
     record.cycles.push_back(row);
   }
   return record;
+}
+
+RecordedOverlap recorded_overlap(std::span<const CycleRecord> rows) {
+  RecordedOverlap o;
+  for (const CycleRecord& r : rows) {
+    if (std::isnan(r.deepest_overlap)) continue;
+    if (o.cycles++ == 0) o.first_cycle = r.cycle;
+    o.deepest = std::max(o.deepest, r.deepest_overlap);
+  }
+  return o;
 }
 
 Diagnostics read_diagnostics(const H5File& f) {

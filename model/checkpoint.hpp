@@ -7,6 +7,7 @@
 // Written atomically: write, fsync, rename (atomic_file.hpp).
 #include <functional>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,15 @@ struct CycleRecord {
   // checkpoint written before it was recorded.
   double deepest_overlap = std::numeric_limits<double>::quiet_NaN();
 };
+
+// The deepest overlap over those of some cycles that recorded it, the first of
+// them, and how many (none: cycles = 0).
+struct RecordedOverlap {
+  std::int64_t first_cycle = 0;
+  std::size_t cycles = 0;
+  double deepest = 0.0;  // D
+};
+[[nodiscard]] RecordedOverlap recorded_overlap(std::span<const CycleRecord> rows);
 
 struct RunRecord {
   std::vector<CycleRecord> cycles;
