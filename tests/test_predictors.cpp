@@ -640,7 +640,7 @@ TEST(PredictPlate, AReachBoundChangesNoPredictionOnlyWhetherTheStepsRun) {
     PlateReach reach(drive);
     const double t0 = 2e4 * unit(rng) * unit(rng), radius = 0.495 + 0.01 * unit(rng);
     const double z = drive.amplitude * (2.0 * unit(rng) - 1.0) + radius + 0.3 * unit(rng) * unit(rng);
-    if (z - radius < drive.height(t0)) continue;  // starts above the plate
+    if (z - radius < drive.height(t0)) continue;  // only states that start above the plate
     const double vz = 2.0 * unit(rng) - 1.0;
     const double horizon = log_uniform(rng, 1e-6, 1.0);
     const PlatePrediction plain = predict_plate(t0, z, vz, radius, drive, horizon);
