@@ -2,11 +2,11 @@
 // its pattern has settled (model/settling.hpp) or its cycle cap, resuming from
 // checkpoints, and the table of what was measured.
 //
-//   fig1 run PANEL [--preset paper|quick] [--run-on-to N]   one panel: a, b, c (c and d), e, f, g, h
+//   fig1 run PANEL [--preset paper|quick|shallow] [--run-on-to N]   one panel: a, b, c (c and d), e, f, g, h
 //                                           (--run-on-to: once settled, on to N cycles, to see it stay)
 //   fig1 analyse PANEL [--preset ...]       its outputs from the latest checkpoint, without running
 //   fig1 spectrum PANEL [--preset ...]      the spectrum of its latest fields (panel_PANEL.h5)
-//   fig1 table [--preset paper|quick]       summary.csv from the panels done
+//   fig1 table [--preset paper|quick|shallow]       summary.csv from the panels done
 //
 // --seed N (run, analyse, spectrum): a replica of the panel from another initial
 // condition, the scene's [initial] seed replaced by N; it runs in runs/PANEL-seedN
@@ -14,7 +14,9 @@
 //
 // Presets: paper reads configs/scene_PANEL.toml (P = 60000, L = 100 D) and
 // writes data/fig1/; quick reads configs/quick/scene_PANEL.toml (L = 40 D, the
-// same depth) and writes data/quick/fig1/. A scene file's run.cycles is the
+// same depth) and writes data/quick/fig1/; shallow reads configs/shallow/ (the
+// same Gamma and f* at N = 2.71 in L = 50 D, the paper's scaling at an eighth of
+// the spheres) and writes data/shallow/fig1/. A scene file's run.cycles is the
 // panel's cycle cap. Outputs per panel (README.md, "Figure 1"):
 //   runs/PANEL/          the run folder: checkpoint.h5 (with the layer record), cycles.csv,
 //                        snapshot.h5 + snapshot.xdmf (the spheres at the end of the latest chunk, for ParaView)
@@ -65,7 +67,8 @@ struct Preset {
 Preset preset(const std::string& name) {
   if (name == "paper") return {"paper", "configs", "data/fig1", {.window = 20, .min_cycles = 100}};
   if (name == "quick") return {"quick", "configs/quick", "data/quick/fig1", {.window = 10, .min_cycles = 40}};
-  throw std::invalid_argument("--preset must be paper or quick, not '" + name + "'");
+  if (name == "shallow") return {"shallow", "configs/shallow", "data/shallow/fig1", {.window = 20, .min_cycles = 100}};
+  throw std::invalid_argument("--preset must be paper, quick or shallow, not '" + name + "'");
 }
 
 constexpr std::int64_t output_cycles = 4;   // cycles of fields in panel_PANEL.h5: one f/4 period
@@ -437,7 +440,7 @@ int main(int argc, char** argv) {
   // What every command on one panel takes: the panel, the preset and a replica's seed.
   const auto add_panel_options = [&](CLI::App* command) {
     command->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
-    command->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
+    command->add_option("--preset", preset_name, "paper, quick or shallow")->check(CLI::IsMember({"paper", "quick", "shallow"}));
     command->add_option("--seed", seed, "a replica from another initial condition: the scene's seed replaced by this");
   };
   auto* run_cmd = app.add_subcommand("run", "run (or resume) one panel until it settles or reaches its cycle cap");
@@ -451,7 +454,7 @@ int main(int argc, char** argv) {
   auto* spectrum_cmd = app.add_subcommand("spectrum", "the spectrum of one panel's latest fields (panel_PANEL.h5)");
   add_panel_options(spectrum_cmd);
   auto* table_cmd = app.add_subcommand("table", "write summary.csv from the panels run so far");
-  table_cmd->add_option("--preset", preset_name, "paper or quick")->check(CLI::IsMember({"paper", "quick"}));
+  table_cmd->add_option("--preset", preset_name, "paper, quick or shallow")->check(CLI::IsMember({"paper", "quick", "shallow"}));
   CLI11_PARSE(app, argc, argv);
   try {
     const Preset p = preset(preset_name);
