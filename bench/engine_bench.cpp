@@ -18,10 +18,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "model/checkpoint.hpp"
-#include "model/initial_condition.hpp"
-#include "model/provenance.hpp"
-#include "model/scene_file.hpp"
+#include "model/run/checkpoint.hpp"
+#include "model/engine/initial_condition.hpp"
+#include "model/io/provenance.hpp"
+#include "model/run/scene_file.hpp"
 
 using namespace granular;
 

@@ -1,9 +1,9 @@
 // pattern_calibration: the calibration table of classify_pattern_at, printed as
-// it appears in the header comment of model/pattern.hpp.
+// it appears in the header comment of model/observe/pattern.hpp.
 //
 // For each box (n cells of side 1: L = n) and each lambda / L of the table, it
 // draws --fields noisy ideal stripes, squares and hexagons and --disordered
-// disordered rings (model/pattern_calibration.hpp, synthetic fields only), and
+// disordered rings (model/observe/pattern_calibration.hpp, synthetic fields only), and
 // prints the ideal Q_m, the smallest rho_m of each noisy ideal family (its own m)
 // and how many of them the rule classifies correctly, the 95th percentile of
 // rho_m over the disordered fields, the fraction of them with rho_m >= the
@@ -28,9 +28,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "model/pattern.hpp"
-#include "model/pattern_calibration.hpp"
-#include "model/provenance.hpp"
+#include "model/observe/pattern.hpp"
+#include "model/observe/pattern_calibration.hpp"
+#include "model/io/provenance.hpp"
 
 using namespace granular;
 

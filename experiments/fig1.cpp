@@ -1,5 +1,5 @@
 // fig1: the seven scenes of Figure 1 of Bizon et al. (1998), each run until
-// its pattern has settled (model/settling.hpp) or its cycle cap, resuming from
+// its pattern has settled (model/observe/settling.hpp) or its cycle cap, resuming from
 // checkpoints, and the table of what was measured.
 //
 //   fig1 run PANEL [--preset paper|quick|shallow] [--run-on-to N]   one panel: a, b, c (c and d), e, f, g, h
@@ -42,16 +42,16 @@
 #include <optional>
 #include <sstream>
 
-#include "model/atomic_file.hpp"
-#include "model/checkpoint.hpp"
-#include "model/csv_table.hpp"
-#include "model/layer_record.hpp"
-#include "model/provenance.hpp"
-#include "model/run.hpp"
-#include "model/scene_file.hpp"
-#include "model/settling.hpp"
-#include "model/snapshot.hpp"
-#include "model/spectrum.hpp"
+#include "model/io/atomic_file.hpp"
+#include "model/run/checkpoint.hpp"
+#include "model/io/csv_table.hpp"
+#include "model/observe/layer_record.hpp"
+#include "model/io/provenance.hpp"
+#include "model/run/run.hpp"
+#include "model/run/scene_file.hpp"
+#include "model/observe/settling.hpp"
+#include "model/run/snapshot.hpp"
+#include "model/observe/spectrum.hpp"
 
 using namespace granular;
 

@@ -6,7 +6,7 @@
 //
 // Presets: paper reads data/fig1/ and writes data/fig4/; quick reads
 // data/quick/fig1/ and writes data/quick/fig4/ (--from, --out override them).
-// Collisions and apogees by the rule of model/layer_flight.hpp (defaults),
+// Collisions and apogees by the rule of model/observe/layer_flight.hpp (defaults),
 // over the whole trace of each panel (its last 8 cycles). Outputs (README.md,
 // "Figure 4: the layer's flights, t_d and t_g"):
 //   trace_a.dat    panel (a), f/2: the last 2 whole cycles; trace_g.dat panel (g), f/4: the last 4
@@ -25,10 +25,10 @@
 #include <filesystem>
 #include <sstream>
 
-#include "model/atomic_file.hpp"
-#include "model/csv_table.hpp"
-#include "model/layer_flight.hpp"
-#include "model/units.hpp"
+#include "model/io/atomic_file.hpp"
+#include "model/io/csv_table.hpp"
+#include "model/observe/layer_flight.hpp"
+#include "model/engine/units.hpp"
 
 using namespace granular;
 
@@ -106,7 +106,7 @@ void write_segment(const std::string& file, const std::string& panel, const Trac
   std::ostringstream f;
   f << std::fixed;
   f.precision(6);
-  f << "# panel " << panel << ": flights of the layer bottom (model/layer_flight.hpp), times t/T from t0 = " << t0
+  f << "# panel " << panel << ": flights of the layer bottom (model/observe/layer_flight.hpp), times t/T from t0 = " << t0
     << " sqrt(D/g) as in trace_" << panel << ".dat, heights in D\n"
     << "# collision_t_over_T collision_height apogee_t_over_T apogee_height next_collision_t_over_T"
        " next_collision_height td_over_T tg_over_T\n";
@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
       const double cycles = (tr.time.back() - tr.time.front()) / tr.T;
       const bool any = s.flights > 0;
       // The layer lands over several samples, so the contact gap is a definition
-      // (model/layer_flight.hpp): t_d / T at 0.01 D and 0.1 D bracket the choice.
+      // (model/observe/layer_flight.hpp): t_d / T at 0.01 D and 0.1 D bracket the choice.
       const auto td_at = [&](double delta) {
         const LayerFlightRule rule{delta, kLayerFlightGapD};
         const FlightSummary a = summarize_flights(layer_flights(tr.time, tr.bottom, tr.plate, rule), tr.T);

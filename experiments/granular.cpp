@@ -12,11 +12,11 @@
 #include <filesystem>
 #include <span>
 
-#include "model/hdf5_file.hpp"
-#include "model/provenance.hpp"
-#include "model/run.hpp"
-#include "model/scene_file.hpp"
-#include "model/settling.hpp"
+#include "model/io/hdf5_file.hpp"
+#include "model/io/provenance.hpp"
+#include "model/run/run.hpp"
+#include "model/run/scene_file.hpp"
+#include "model/observe/settling.hpp"
 
 using namespace granular;
 

@@ -18,9 +18,9 @@
 #include <sstream>
 #include <vector>
 
-#include "model/atomic_file.hpp"
-#include "model/csv_table.hpp"
-#include "model/provenance.hpp"
+#include "model/io/atomic_file.hpp"
+#include "model/io/csv_table.hpp"
+#include "model/io/provenance.hpp"
 
 using namespace granular;
 
@@ -177,7 +177,7 @@ void figure4(std::ostream& md, const std::string& dir, const std::string& fig1_d
   const CsvTable t = CsvTable::read(path);
   std::map<std::string, std::string> state = panel_states(fig1_dir + "/summary.csv");
   md << "From `" << path << "` (`experiments/fig4`, collisions and apogees by the rule of "
-     << "`model/layer_flight.hpp`). The paper: t_d = t_g = T/2 for the squares (a) and stripes (b), and the "
+     << "`model/observe/layer_flight.hpp`). The paper: t_d = t_g = T/2 for the squares (a) and stripes (b), and the "
      << "apogee centred between collisions 2T apart for f/4 (g). *Consistent* means both within " << kTimingTolerance
      << " T of the paper's value (three samples of 64 per cycle; the contact gap δ of the rule moves t_d by about "
      << "as much, shown in a column). The timing is only the paper's claim for a panel in the paper's state, so "

@@ -7,7 +7,7 @@
 #   trace_a.dat, trace_g.dat      t/T (from a cycle boundary), time, plate_height, layer_bottom (D), ...
 #   flights_a.dat, flights_g.dat  per flight: collision t/T and height, apogee t/T and height, next collision
 #   tgtd.csv                      the measured t_d/T, t_g/T (means and standard deviations over the trace),
-#                                 and t_d/T at contact gaps 0.01 D and 0.1 D (model/layer_flight.hpp)
+#                                 and t_d/T at contact gaps 0.01 D and 0.1 D (model/observe/layer_flight.hpp)
 # Plate: solid line; layer bottom (1st percentile of sphere bottoms): points on a
 # thin line; collisions found: filled circles; apogees: open triangles. A panel
 # whose trace is missing is an empty frame titled "not run". Writes out.png, out.pdf.

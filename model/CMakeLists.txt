@@ -1,11 +1,34 @@
-# The model library: one header per concept, physics kernels as pure functions.
-file(GLOB model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(granular_model STATIC ${model_sources})
-target_include_directories(granular_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(granular_model PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus
-                      ${HDF5_C_LIBRARIES})
-target_include_directories(granular_model PUBLIC ${HDF5_C_INCLUDE_DIRS})
-target_compile_definitions(granular_model PUBLIC EIGEN_DONT_PARALLELIZE)
+# The model library, in four parts, each a target that depends only on those
+# above it in this file (README.md, "Layout"):
+#   engine   the physics and the event loop: particles, flight, drive, contact,
+#            predictions, cell grid, scheduler, scene parameters, simulation
+#   io       files: atomic writes, HDF5, CSV, provenance (commit, machine)
+#   observe  what is measured of a layer: height field, spectrum, pattern,
+#            layer flight and record, settling
+#   run      runs of scenes: scene files, checkpoints, the runner, snapshots
+# granular_model is all four, for the drivers, the tests and the benchmark.
+function(granular_part name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_library(granular_${name} STATIC ${sources})
+  target_include_directories(granular_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+granular_part(engine)
+target_link_libraries(granular_engine PUBLIC Eigen3::Eigen)
+target_compile_definitions(granular_engine PUBLIC EIGEN_DONT_PARALLELIZE)
+
+granular_part(io)
+target_link_libraries(granular_io PUBLIC ${HDF5_C_LIBRARIES})
+target_include_directories(granular_io PUBLIC ${HDF5_C_INCLUDE_DIRS})
+
+granular_part(observe)
+target_link_libraries(granular_observe PUBLIC granular_engine granular_io GSL::gsl)
+
+granular_part(run)
+target_link_libraries(granular_run PUBLIC granular_observe tomlplusplus::tomlplusplus)
+
+add_library(granular_model INTERFACE)
+target_link_libraries(granular_model INTERFACE granular_run)
 
 # The commit a binary was built from, for the provenance of every summary:
 # asked of git at every build (not only at configure time, which a plain
@@ -17,5 +40,5 @@ add_custom_target(granular_commit ALL
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/commit.cmake
                   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/commit.hpp
                   COMMENT "Reading the commit")
-add_dependencies(granular_model granular_commit)
-target_include_directories(granular_model PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(granular_io granular_commit)
+target_include_directories(granular_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

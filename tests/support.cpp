@@ -10,8 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "model/initial_condition.hpp"
-#include "model/random.hpp"
+#include "model/engine/initial_condition.hpp"
+#include "model/engine/random.hpp"
 
 namespace granular::testing {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "model/particles.hpp"
-#include "model/scene.hpp"
-#include "model/simulation.hpp"
+#include "model/engine/particles.hpp"
+#include "model/engine/scene.hpp"
+#include "model/engine/simulation.hpp"
 
 namespace granular::testing {
 

@@ -1,5 +1,5 @@
-// Tests of the collision operator (model/contact.hpp) and the restitution law
-// (model/restitution.hpp), against analytic answers and conservation laws.
+// Tests of the collision operator (model/engine/contact.hpp) and the restitution law
+// (model/engine/restitution.hpp), against analytic answers and conservation laws.
 //
 // Everything the operator claims is recomputed here independently: the contact
 // velocity from the velocities and spins after the contact, the tangential
@@ -13,8 +13,8 @@
 #include <cstdio>
 #include <random>
 
-#include "model/contact.hpp"
-#include "model/restitution.hpp"
+#include "model/engine/contact.hpp"
+#include "model/engine/restitution.hpp"
 
 namespace granular {
 namespace {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <functional>
 
-#include "model/csv_table.hpp"
+#include "model/io/csv_table.hpp"
 #include "support.hpp"
 
 namespace granular {

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <filesystem>
 
-#include "model/hdf5_file.hpp"
-#include "model/initial_condition.hpp"
-#include "model/run.hpp"
+#include "model/io/hdf5_file.hpp"
+#include "model/engine/initial_condition.hpp"
+#include "model/run/run.hpp"
 #include "support.hpp"
 
 namespace granular {

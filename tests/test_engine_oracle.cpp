@@ -8,8 +8,8 @@
 #include <limits>
 #include <optional>
 
-#include "model/initial_condition.hpp"
-#include "model/random.hpp"
+#include "model/engine/initial_condition.hpp"
+#include "model/engine/random.hpp"
 #include "support.hpp"
 
 namespace granular {

@@ -8,8 +8,8 @@
 // Both are measured exactly as experiments/fig1 measures them.
 #include <gtest/gtest.h>
 
-#include "model/run.hpp"
-#include "model/settling.hpp"
+#include "model/run/run.hpp"
+#include "model/observe/settling.hpp"
 #include "support.hpp"
 
 namespace granular {

@@ -3,8 +3,8 @@
 // No overlap deeper than 1e-9 D, no stall, the layer hits the plate.
 #include <gtest/gtest.h>
 
-#include "model/initial_condition.hpp"
-#include "model/scene_file.hpp"
+#include "model/engine/initial_condition.hpp"
+#include "model/run/scene_file.hpp"
 #include "support.hpp"
 
 namespace granular {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "model/initial_condition.hpp"
+#include "model/engine/initial_condition.hpp"
 #include "support.hpp"
 
 namespace granular {

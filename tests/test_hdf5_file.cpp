@@ -1,6 +1,6 @@
-// Tests of H5File (model/hdf5_file.hpp) and write_atomically (model/atomic_file.hpp).
-#include "model/atomic_file.hpp"
-#include "model/hdf5_file.hpp"
+// Tests of H5File (model/io/hdf5_file.hpp) and write_atomically (model/io/atomic_file.hpp).
+#include "model/io/atomic_file.hpp"
+#include "model/io/hdf5_file.hpp"
 #include "support.hpp"
 
 #include <gtest/gtest.h>

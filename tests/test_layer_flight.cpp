@@ -1,4 +1,4 @@
-// The layer's collisions and apogees (model/layer_flight.hpp) on synthetic
+// The layer's collisions and apogees (model/observe/layer_flight.hpp) on synthetic
 // trajectories with exact answers: a completely inelastic ball on the plate
 // z_p = A sin(omega t). It rides the plate until the plate's acceleration falls
 // to -g (sin(omega t) = 1/Gamma, the plate moving up), flies a parabola, and
@@ -6,7 +6,7 @@
 // solution (tests/reference/bouncing_ball.hpp, e = 0), its apogees in closed
 // form. Sampled at 64 per cycle, like the layer record.
 //
-// Tolerances, from the sampling interval dt = T/64 (model/layer_flight.hpp):
+// Tolerances, from the sampling interval dt = T/64 (model/observe/layer_flight.hpp):
 //   collision: the landing t_L (gap 0) and the detected t_c satisfy
 //     -(delta + a + e) / m1 <= t_c - t_L < dt,
 //   with e = dt^2 g (1 + Gamma) / 8 the error of linear interpolation of the
@@ -24,8 +24,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "model/layer_flight.hpp"
-#include "model/units.hpp"
+#include "model/observe/layer_flight.hpp"
+#include "model/engine/units.hpp"
 #include "reference/bouncing_ball.hpp"
 
 namespace granular {

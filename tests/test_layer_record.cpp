@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "model/flight.hpp"
-#include "model/initial_condition.hpp"
-#include "model/layer_record.hpp"
-#include "model/run.hpp"
+#include "model/engine/flight.hpp"
+#include "model/engine/initial_condition.hpp"
+#include "model/observe/layer_record.hpp"
+#include "model/run/run.hpp"
 #include "support.hpp"
 
 namespace granular {

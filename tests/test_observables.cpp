@@ -12,10 +12,10 @@
 #include <utility>
 #include <vector>
 
-#include "model/height_field.hpp"
-#include "model/pattern.hpp"
-#include "model/random.hpp"
-#include "model/spectrum.hpp"
+#include "model/observe/height_field.hpp"
+#include "model/observe/pattern.hpp"
+#include "model/engine/random.hpp"
+#include "model/observe/spectrum.hpp"
 
 namespace granular {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of the wavelength-aware pattern classifier classify_pattern_at and of
-// its calibration (header comment of model/pattern.hpp; the recipe in
-// model/pattern_calibration.hpp). Synthetic fields only, fixed seeds.
+// its calibration (header comment of model/observe/pattern.hpp; the recipe in
+// model/observe/pattern_calibration.hpp). Synthetic fields only, fixed seeds.
 // The calibration table itself comes from bench/pattern_calibration; the
 // false-positive test below reruns its recipe on fewer fields.
 #include <gtest/gtest.h>
@@ -13,10 +13,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "model/height_field.hpp"
-#include "model/pattern.hpp"
-#include "model/pattern_calibration.hpp"
-#include "model/random.hpp"
+#include "model/observe/height_field.hpp"
+#include "model/observe/pattern.hpp"
+#include "model/observe/pattern_calibration.hpp"
+#include "model/engine/random.hpp"
 
 namespace granular {
 namespace {

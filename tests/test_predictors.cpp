@@ -21,13 +21,13 @@
 #include <string>
 #include <vector>
 
-#include "model/cell_grid.hpp"
-#include "model/drive.hpp"
-#include "model/pair_prediction.hpp"
-#include "model/plate_prediction.hpp"
-#include "model/plate_reach.hpp"
-#include "model/units.hpp"
-#include "model/wall_prediction.hpp"
+#include "model/engine/cell_grid.hpp"
+#include "model/engine/drive.hpp"
+#include "model/engine/pair_prediction.hpp"
+#include "model/engine/plate_prediction.hpp"
+#include "model/engine/plate_reach.hpp"
+#include "model/engine/units.hpp"
+#include "model/engine/wall_prediction.hpp"
 
 namespace granular {
 namespace {

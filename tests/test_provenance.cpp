@@ -1,4 +1,4 @@
-// What the provenance lines are made of (model/provenance.hpp): a timestamp in
+// What the provenance lines are made of (model/io/provenance.hpp): a timestamp in
 // ISO 8601, a machine class without host names, and the CPU time that tells a
 // paused or shared session from a slow one.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <regex>
 #include <thread>
 
-#include "model/provenance.hpp"
+#include "model/io/provenance.hpp"
 
 namespace granular {
 namespace {

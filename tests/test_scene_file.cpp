@@ -2,7 +2,7 @@
 // range or values; a good one round-trips through its canonical text.
 #include <gtest/gtest.h>
 
-#include "model/scene_file.hpp"
+#include "model/run/scene_file.hpp"
 
 namespace granular {
 namespace {

@@ -1,4 +1,4 @@
-// Oracle test of the event queue (model/scheduler.hpp): after every set(), the
+// Oracle test of the event queue (model/engine/scheduler.hpp): after every set(), the
 // tournament tree's earliest() must be the index of the smallest time, the
 // lowest such index on ties, exactly as std::min_element over the array says.
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "model/scheduler.hpp"
+#include "model/engine/scheduler.hpp"
 
 namespace granular {
 namespace {

@@ -8,7 +8,7 @@
 // a static bed needs it, and this test takes tc_duration = 1e-2.
 #include <gtest/gtest.h>
 
-#include "model/initial_condition.hpp"
+#include "model/engine/initial_condition.hpp"
 #include "support.hpp"
 
 namespace granular {

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/run.hpp"
-#include "model/settling.hpp"
+#include "model/run/run.hpp"
+#include "model/observe/settling.hpp"
 #include "support.hpp"
 
 namespace granular {

@@ -1,7 +1,7 @@
-// Snapshots (model/snapshot.hpp): the HDF5 file holds the spheres at time t in
+// Snapshots (model/run/snapshot.hpp): the HDF5 file holds the spheres at time t in
 // id order, the XDMF file is well formed and names exactly what the HDF5 file
 // holds, and a second snapshot to the same stem replaces both files cleanly.
-#include "model/snapshot.hpp"
+#include "model/run/snapshot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "model/hdf5_file.hpp"
-#include "model/initial_condition.hpp"
+#include "model/io/hdf5_file.hpp"
+#include "model/engine/initial_condition.hpp"
 #include "support.hpp"
 
 namespace granular {

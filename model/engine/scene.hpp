@@ -1,0 +1,94 @@
+#pragma once
+// Every parameter of a scene, in one validated struct (units: units.hpp).
+// Defaults are the paper's model (Bizon et al. 1998; DESIGN.md section 3) at
+// Figure 1 scene (b). `validate()` checks every value against its allowed range
+// and throws SceneError naming the key and the range; nothing else reads a
+// parameter that has not passed through it.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "model/engine/contact.hpp"
+#include "model/engine/drive.hpp"
+
+namespace granular {
+
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class MassLaw { equal, volume };  // every sphere mass 1 (the authors' code), or m = d^3
+
+// The vibrated box of the paper (side walls, plate, gravity g = 1, optional lid),
+// or a periodic cube without gravity, plate or walls: the hard-sphere gas of the
+// validation tests.
+enum class Container { vibrated_box, periodic_gas };
+
+inline constexpr double packing_fraction = 0.58;  // phi, measured in the experiments
+
+struct Scene {
+  // [layer]
+  std::int64_t particles = 60000;  // P
+  double box = 100.0;              // L, side of the square container, D
+  double diameter_spread = 0.01;   // diameters uniform in [1 - spread, 1 + spread]
+  MassLaw mass_law = MassLaw::equal;
+
+  // [drive]
+  double gamma = 3.0;    // Gamma = A omega^2 / g
+  double f_star = 0.44;  // f* = f sqrt(H / g)
+
+  // [material]
+  ContactLaw contact{};  // epsilon, alpha, v0, mu, beta0, and the rebound floor
+
+  // [regularisation]  (DESIGN.md section 4: named model changes)
+  // contact.min_rebound_speed: rebound floor (sqrt(gD)), default below.
+  double tc_duration = 0.0;  // TC model (Luding & McNamara 1998): contacts within this time of
+                             // a sphere's previous contact are elastic; 0 = off
+
+  // [container]
+  Container container = Container::vibrated_box;
+  std::optional<double> lid_height;  // hard lid at this height above z = 0; none by default
+
+  // [initial]
+  std::uint64_t seed = 1;
+  double initial_speed = 0.1;  // random vertical velocities uniform in [-s, s], zero mean
+  double initial_gap = 0.1;    // lattice spacing is (1 + spread) * (1 + gap)
+
+  // [run]
+  std::int64_t cycles = 10;
+  std::int64_t samples_per_cycle = 32;
+  std::int64_t checkpoint_every = 50;  // cycles; 0 = only at the end
+
+  Scene() { contact.min_rebound_speed = 1e-4; }
+
+  // g: 1 in the vibrated box (the unit), 0 in the periodic gas.
+  [[nodiscard]] double gravity_acceleration() const { return container == Container::vibrated_box ? gravity : 0.0; }
+
+  // H = P (pi/6) D^3 / (L^2 phi) and N = H / D.
+  [[nodiscard]] double depth() const { return particles * (pi / 6.0) / (box * box * packing_fraction); }
+  // f = f* sqrt(g / H).
+  [[nodiscard]] double frequency() const { return f_star * std::sqrt(gravity / depth()); }
+  [[nodiscard]] PlateDrive drive() const { return PlateDrive::from_gamma_frequency(gamma, frequency()); }
+  [[nodiscard]] double period() const { return 1.0 / frequency(); }
+
+  // The largest diameter, and the spacing and columns of the initial lattice.
+  [[nodiscard]] double largest_diameter() const { return 1.0 + diameter_spread; }
+  [[nodiscard]] double lattice_spacing() const { return largest_diameter() * (1.0 + initial_gap); }
+  [[nodiscard]] std::int64_t lattice_columns() const;
+
+  // The neighbour grid's vertical extent (D), a function of the scene alone so
+  // that it never changes during a run: from below the plate's lowest point to
+  // above both the initial lattice and the top of a layer thrown by the plate
+  // (anything higher lives in the grid's open top layer).
+  [[nodiscard]] double grid_floor() const { return -drive().amplitude - largest_diameter(); }
+  [[nodiscard]] double grid_ceiling() const;
+  static constexpr double max_grid_cells = 1e8;
+
+  // P for a depth N at this box: the inverse of depth(), rounded.
+  [[nodiscard]] static std::int64_t particles_for_depth(double depth, double box);
+
+  void validate() const;
+};
+
+}  // namespace granular

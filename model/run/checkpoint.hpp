@@ -1,0 +1,64 @@
+#pragma once
+// Checkpoints: the complete state of a run in one HDF5 file, so that a resumed
+// run continues bit for bit as the uninterrupted one would (README.md,
+// "Checkpoints"). It holds the canonical scene text (a resume under another
+// scene is refused), every sphere's delayed state, its pending event, the event
+// counters and diagnostics, and the caller's run record (cycle log rows).
+// Written atomically: write, fsync, rename (atomic_file.hpp).
+#include <functional>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "model/engine/simulation.hpp"
+
+namespace granular {
+
+// What the run loop keeps besides the simulation: one row per finished cycle.
+struct CycleRecord {
+  std::int64_t cycle = 0;  // cycles finished
+  double time = 0.0;       // sqrt(D/g)
+  double wall_seconds = 0.0;
+  EventCounts counts;      // cumulative
+  // D, the deepest overlap at a contact in this cycle; NaN for cycles of a
+  // checkpoint written before it was recorded.
+  double deepest_overlap = std::numeric_limits<double>::quiet_NaN();
+};
+
+// The deepest overlap over those of some cycles that recorded it, the first of
+// them, and how many (none: cycles = 0).
+struct RecordedOverlap {
+  std::int64_t first_cycle = 0;
+  std::size_t cycles = 0;
+  double deepest = 0.0;  // D
+};
+[[nodiscard]] RecordedOverlap recorded_overlap(std::span<const CycleRecord> rows);
+
+struct RunRecord {
+  std::vector<CycleRecord> cycles;
+  std::int64_t next_sample = 1;  // the run continues at t = next_sample T / samples_per_cycle
+  double wall_seconds = 0.0;     // total so far, over every session
+};
+
+class H5File;
+// extra, if given, adds the caller's own groups to the same file before it is
+// closed (an Observer's record), so that they and the state are replaced together.
+void save_checkpoint(const std::string& path, const Simulation& sim, const RunRecord& record,
+                     const std::function<void(H5File&)>& extra = {});
+
+struct Restored {
+  Simulation simulation;
+  RunRecord record;
+};
+
+// Throws if the file's scene differs from `scene` (canonical text), naming the file.
+[[nodiscard]] Restored load_checkpoint(const std::string& path, const Scene& scene);
+
+// The diagnostics of an open checkpoint alone (the deepest overlap and what the
+// regularisations did, over the whole run), without restoring the run.
+[[nodiscard]] Diagnostics read_diagnostics(const H5File& checkpoint);
+// Its cycle log and wall time, likewise.
+[[nodiscard]] RunRecord read_run_record(const H5File& checkpoint);
+
+}  // namespace granular
