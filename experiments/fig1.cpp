@@ -27,12 +27,8 @@
 //   panel_PANEL.row.csv     the panel's row of summary.csv
 //   panel_PANEL.provenance  one line per session: command, commit, machine, cycles, wall time
 #include <CLI/CLI.hpp>
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -43,15 +39,11 @@
 #include <sstream>
 
 #include "model/io/atomic_file.hpp"
-#include "model/run/checkpoint.hpp"
 #include "model/io/csv_table.hpp"
-#include "model/observe/layer_record.hpp"
 #include "model/io/provenance.hpp"
-#include "model/run/run.hpp"
-#include "model/run/scene_file.hpp"
-#include "model/observe/settling.hpp"
-#include "model/run/snapshot.hpp"
 #include "model/observe/spectrum.hpp"
+#include "model/run/point.hpp"
+#include "model/run/scene_file.hpp"
 
 using namespace granular;
 
@@ -90,14 +82,6 @@ void write_matrix(std::ostream& out, const HeightField& f) {
   }
 }
 
-// A value, or nothing for a quantity that was not measured (NaN).
-std::string finite_or_empty(double value) {
-  std::ostringstream o;
-  o.precision(6);
-  if (std::isfinite(value)) o << value;
-  return o.str();
-}
-
 // The columns of a panel's row and of summary.csv, in order.
 constexpr const char* panel_columns =
     "panel,gamma,f_star,particles,box,cycles,wall_s,collisions_per_particle_per_cycle,lambda,lambda_star,"
@@ -121,7 +105,6 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
   const WavePeriod waves = wave_period(record, phase);
   const TemporalCorrelations& c = waves.correlations;
   const Response response = waves.period;
-  const std::int64_t S = record.samples_per_cycle();
 
   // The field at the strongest phase: the last cycle, then the one before.
   std::ostringstream field;
@@ -134,63 +117,10 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
   }
   write_text_atomically(stem + ".field", field.str());
 
-  // Fields of the last output_cycles cycles at every field phase.
-  write_atomically(stem + ".h5", [&](const std::filesystem::path& tmp) {
-    H5File f = H5File::create(tmp.string());
-    const std::int64_t newest = record.kept().empty() ? 0 : record.kept().back().sample;
-    std::vector<std::int64_t> samples;
-    std::vector<double> times;
-    std::vector<float> heights;
-    for (const KeptField& k : record.kept()) {
-      if (k.sample <= newest - output_cycles * S) continue;
-      samples.push_back(k.sample);
-      times.push_back(static_cast<double>(k.sample) * scene.period() / static_cast<double>(S));
-      heights.insert(heights.end(), k.heights.begin(), k.heights.end());
-    }
-    const auto n = static_cast<std::size_t>(record.cells_per_side());
-    f.write_dataset<std::int64_t>("/sample", samples, {samples.size()});
-    f.write_dataset<double>("/time", times, {times.size()});
-    f.write_dataset<float>("/heights", heights, {samples.size(), n, n}, {.compress = true, .deflate_level = 6});
-    f.set_attribute("/", "panel", panel);
-    f.set_attribute("/", "scene", to_toml(scene));
-    f.set_attribute("/", "samples_per_cycle", S);
-    f.set_attribute("/", "field_stride", record.field_stride());
-    f.set_attribute("/", "cell_side", record.cell_side());
-    f.set_attribute("/", "commit", build_commit());
-    f.close();
-  });
-
+  write_recent_fields(stem + ".h5", panel, scene, record, output_cycles);
   const std::vector<CycleState> states = cycle_states(record, scene.particles);
-  std::ostringstream sc;
-  sc.precision(6);
-  sc << "cycle,strongest_phase,pattern,lambda,q2,q4,q6,contrast,peak_fraction,plate_contacts,contacts_per_particle,"
-        "landings\n";
-  for (const CycleState& s : states) {
-    sc << s.cycle << ',' << s.strongest_phase << ',' << to_string(s.pattern_class) << ','
-       << s.pattern.wavelength.wavelength << ',' << s.pattern.symmetry.q2 << ',' << s.pattern.symmetry.q4 << ','
-       << s.pattern.symmetry.q6 << ',' << s.pattern.contrast << ',' << finite_or_empty(s.pattern.peak_fraction) << ','
-       << s.plate_contacts << ',' << s.contacts_per_particle << ',';
-    for (std::size_t i = 0; i < s.landings.size(); ++i) sc << (i ? " " : "") << s.landings[i];
-    sc << '\n';
-  }
-  write_text_atomically(stem + ".states.csv", sc.str());
-
-  std::ostringstream tr;
-  tr.precision(10);
-  tr << "# drive period T = " << scene.period() << " sqrt(D/g), amplitude A = " << scene.drive().amplitude
-     << " D; layer_bottom is the " << kLayerBottomPercentile << " % percentile of sphere bottoms\n"
-     << "sample,time,phase_over_T,plate_height,plate_velocity,layer_bottom,layer_mean,plate_contacts\n";
-  const auto& samples = record.samples();
-  const std::int64_t last = samples.empty() ? 0 : samples.back().sample;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const LayerSample& s = samples[i];
-    if (s.sample <= last - trace_cycles * S) continue;
-    const std::uint64_t plate = i ? s.counts.plate - samples[i - 1].counts.plate : s.counts.plate;
-    tr << s.sample << ',' << s.time << ',' << static_cast<double>(s.sample % S) / static_cast<double>(S) << ','
-       << s.plate_height << ',' << s.plate_velocity << ',' << s.layer_bottom << ',' << s.layer_mean << ',' << plate
-       << '\n';
-  }
-  write_text_atomically(stem + ".trace.csv", tr.str());
+  write_text_atomically(stem + ".states.csv", cycle_states_csv(states));
+  write_text_atomically(stem + ".trace.csv", layer_trace_csv(scene, record, trace_cycles));
 
   const auto opt = [](const std::optional<double>& v) {
     std::ostringstream o;
@@ -207,41 +137,15 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
       << states.size() << ',' << wall << ',' << w.contacts_per_particle_per_cycle << ',' << w.wavelength << ','
       << w.wavelength / scene.depth() << ',' << w.q2 << ',' << w.q4 << ',' << w.q6 << ',' << w.contrast << ','
       << to_string(w.pattern_class) << ',' << to_string(response) << ',' << to_string(w.layer_flight) << ','
-      << opt(c.c1) << ',' << opt(c.c2) << ',' << opt(c.c4) << ',' << finite_or_empty(w.peak_fraction) << ','
+      << opt(c.c1) << ',' << opt(c.c2) << ',' << opt(c.c4) << ',' << number_or_empty(w.peak_fraction) << ','
       << w.class_share << ',' << phase << ','
       << (verdict.settled ? "yes" : "no") << ',' << '"' << verdict.reason << '"' << ',' << p.settle.window << ','
       << (cycles > 0 ? wall / cycles : 0.0) << ',' << diag.deepest_overlap << ','
       << (recorded.cycles ? std::to_string(recorded.first_cycle) : "") << ','
-      << (recorded.cycles ? finite_or_empty(recorded.deepest) : "")
+      << (recorded.cycles ? number_or_empty(recorded.deepest) : "")
       << ',' << diag.floor_kicks << ',' << diag.tc_elastic << ',' << scene.seed << ',' << build_commit() << ',' << '"' << machine_class() << '"';
   return {panel_columns, row.str()};
 }
-
-// One line of panel_PANEL.provenance: date, what happened, commit, machine.
-void append_provenance(const Preset& p, const std::string& panel, const std::string& what) {
-  std::ofstream prov(join(p.out_dir, "panel_" + panel + ".provenance"), std::ios::app);
-  prov << utc_timestamp() << " | " << what << " | commit " << build_commit() << " | " << machine_class() << '\n';
-}
-
-// Holds an exclusive lock on folder/lock while it lives, waiting for it if
-// another process runs the same panel (make -j can start a panel twice), so
-// that one panel's run folder has one writer at a time.
-class FolderLock {
- public:
-  explicit FolderLock(const std::string& folder) : fd_(::open((folder + "/lock").c_str(), O_RDWR | O_CREAT, 0644)) {
-    if (fd_ < 0) throw std::runtime_error("cannot open " + folder + "/lock");
-    if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
-    std::printf("%s is being run by another process: waiting for %s/lock\n", folder.c_str(), folder.c_str());
-    std::fflush(stdout);
-    if (::flock(fd_, LOCK_EX) != 0) throw std::runtime_error("cannot lock " + folder + "/lock");
-  }
-  ~FolderLock() { ::close(fd_); }
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
- private:
-  int fd_;
-};
 
 // simulate = false: only the outputs, from the latest checkpoint (fig1 analyse;
 // no lock is needed, a checkpoint being replaced atomically).
@@ -253,80 +157,21 @@ int run_panel(const std::string& scene_panel, const Preset& p, const std::string
   Scene scene = load_scene(join(p.config_dir, "scene_" + scene_panel + ".toml"));
   if (seed) scene.seed = *seed;
   const std::string panel = run_name(scene_panel, seed);
-  const std::int64_t cap = scene.cycles;
-  const std::string folder = join(p.out_dir, "runs/" + panel);
-  std::filesystem::create_directories(folder);
-  std::optional<FolderLock> lock;
-  if (simulate) lock.emplace(folder);
-  const std::string cp = checkpoint_path(folder);
-  if (!simulate && !std::filesystem::exists(cp)) throw std::runtime_error("panel " + panel + " has not been run yet");
-  LayerRecord record = open_layer_record(scene, cp, true);
-  RunRecord run;
-  if (!record.samples().empty()) run.next_sample = record.samples().back().sample + 1;
-  const std::int64_t first_cycle = (run.next_sample - 1) / scene.samples_per_cycle;
-  // A line when the session starts too, so that a session killed outright
-  // still names the commit that computed its cycles.
-  if (simulate) append_provenance(p, panel, command + " | started at cycle " + std::to_string(first_cycle));
-  const auto session_start = std::chrono::steady_clock::now();
-  const double session_cpu_start = process_cpu_seconds();
-  install_stop_handlers();
-  RunResult result;
-  SettleVerdict verdict;
-  std::int64_t done = first_cycle;
-  // The rule is checked at chunk boundaries (and at the cap) only, so that a
-  // resumed panel stops exactly where an uninterrupted one does.
-  while (simulate) {
-    if (done % chunk_cycles == 0 || done >= cap) {
-      verdict = assess_settling(cycle_states(record, scene.particles), p.settle);
-      std::printf("panel %s: %lld cycles: %s\n", panel.c_str(), static_cast<long long>(done), verdict.reason.c_str());
-      std::fflush(stdout);
-      if ((verdict.settled && done >= run_on_to) || done >= cap) break;
-    }
-    scene.cycles = std::min(cap, (done / chunk_cycles + 1) * chunk_cycles);
-    RunOptions options{folder, true, true, {}};
-    options.save_with_checkpoint = [&](H5File& f) { record.write(f); };
-    const std::int64_t last_sample = scene.cycles * scene.samples_per_cycle;
-    result = run_scene(scene, options, [&](const Simulation& sim, std::int64_t sample, double t) {
-      record.observe(sim, sample, t);
-      if (sample == last_sample) write_snapshot(join(folder, "snapshot"), sim, t);
-    });
-    run = result.record;
-    done = static_cast<std::int64_t>(run.cycles.size());
-    if (result.status == RunStatus::interrupted) break;
-  }
-  // Stopped by an interrupt, or analysed without running: the outputs describe
-  // the cycles done so far, and a panel not at a check goes on when run again.
-  const bool interrupted = result.status == RunStatus::interrupted;
-  if (interrupted || !simulate) {
-    verdict = assess_settling(cycle_states(record, scene.particles), p.settle);
-    if (interrupted || (done % chunk_cycles != 0 && done < cap)) {
-      verdict.settled = false;
-      verdict.reason = std::string(interrupted ? "interrupted" : "analysed between checks,") + " at cycle " +
-                       std::to_string(done) + "; so far: " + verdict.reason;
-    }
-  }
-  Diagnostics diag;  // over the whole run, from its latest checkpoint
-  if (std::filesystem::exists(cp)) {
-    const H5File f = H5File::open_read(cp);
-    if (run.cycles.empty()) run = read_run_record(f);  // not run here
-    diag = read_diagnostics(f);
-  }
-  const PanelOutputs out = write_panel(panel, scene, record, verdict, run, diag, p);
+  const PointPlan plan{.name = "panel " + panel,
+                       .scene = scene,
+                       .folder = join(p.out_dir, "runs/" + panel),
+                       .settle = p.settle,
+                       .chunk_cycles = chunk_cycles,
+                       .run_on_to = run_on_to,
+                       .provenance = join(p.out_dir, "panel_" + panel + ".provenance"),
+                       .command = command};
+  const PointRun point = run_point(plan, simulate);
+  const PanelOutputs out = write_panel(panel, scene, point.record, point.verdict, point.run, point.diagnostics, p);
   write_text_atomically(join(p.out_dir, "panel_" + panel + ".row.csv"), out.row_header + "\n" + out.row + "\n");
-  if (simulate) {
-    // CPU beside wall, over the same span: a session (one thread) whose CPU
-    // falls short of its wall shared its core or was paused.
-    const double session_wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start).count();
-    append_provenance(p, panel, command + " | cycles " + std::to_string(first_cycle) + " -> " + std::to_string(done) +
-                                 " | wall so far " + fixed(run.wall_seconds, 0) + " s | this session: wall " +
-                                 fixed(session_wall, 0) + " s, CPU " +
-                                 fixed(process_cpu_seconds() - session_cpu_start, 0) + " s | " + verdict.reason);
-  }
   std::printf("panel %s: %s after %lld cycles (%s); outputs in %s/\n", panel.c_str(),
-              verdict.settled ? "settled" : "not settled", static_cast<long long>(done), verdict.reason.c_str(),
-              p.out_dir.c_str());
-  return result.status == RunStatus::interrupted ? 130 : 0;
+              point.verdict.settled ? "settled" : "not settled", static_cast<long long>(point.cycles),
+              point.verdict.reason.c_str(), p.out_dir.c_str());
+  return point.status == RunStatus::interrupted ? 130 : 0;
 }
 
 // summary.csv from the panels' rows, in panel_columns. A row written before a

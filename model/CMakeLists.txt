@@ -5,7 +5,8 @@
 #   io       files: atomic writes, HDF5, CSV, provenance (commit, machine)
 #   observe  what is measured of a layer: height field, spectrum, pattern,
 #            layer flight and record, settling
-#   run      runs of scenes: scene files, checkpoints, the runner, snapshots
+#   run      runs of scenes: scene files, checkpoints, the runner, snapshots,
+#            points run until settled, sweeps of points and their command line
 # granular_model is all four, for the drivers, the tests and the benchmark.
 function(granular_part name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -25,7 +26,7 @@ granular_part(observe)
 target_link_libraries(granular_observe PUBLIC granular_engine granular_io GSL::gsl)
 
 granular_part(run)
-target_link_libraries(granular_run PUBLIC granular_observe tomlplusplus::tomlplusplus)
+target_link_libraries(granular_run PUBLIC granular_observe tomlplusplus::tomlplusplus CLI11::CLI11)
 
 add_library(granular_model INTERFACE)
 target_link_libraries(granular_model INTERFACE granular_run)

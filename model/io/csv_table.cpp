@@ -1,8 +1,10 @@
 #include "model/io/csv_table.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace granular {
@@ -82,6 +84,31 @@ std::vector<double> CsvTable::numbers(const std::string& column) const {
   std::vector<double> out;
   out.reserve(rows_.size());
   for (std::size_t r = 0; r < rows_.size(); ++r) out.push_back(number(r, column));
+  return out;
+}
+
+std::string number_or_empty(double value) {
+  std::ostringstream o;
+  o.precision(6);
+  if (std::isfinite(value)) o << value;
+  return o.str();
+}
+
+CsvRow& CsvRow::text(std::string column, std::string cell) {
+  columns_.push_back(std::move(column));
+  cells_.push_back(cell.find(',') != std::string::npos ? '"' + cell + '"' : std::move(cell));
+  return *this;
+}
+
+std::string CsvRow::header() const {
+  std::string out;
+  for (std::size_t k = 0; k < columns_.size(); ++k) out += (k ? "," : "") + columns_[k];
+  return out;
+}
+
+std::string CsvRow::line() const {
+  std::string out;
+  for (std::size_t k = 0; k < cells_.size(); ++k) out += (k ? "," : "") + cells_[k];
   return out;
 }
 

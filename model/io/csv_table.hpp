@@ -3,7 +3,9 @@
 // (kept in order, so a reader can find a unit or a period stated there), the
 // first other line is the header, and every further line a row with as many
 // cells. A cell may be double-quoted to hold commas (no escaped quotes inside).
+#include <concepts>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace granular {
@@ -35,6 +37,27 @@ class CsvTable {
 
 // A number with a fixed count of decimals, as the drivers write table cells.
 std::string fixed(double value, int decimals);
+
+// A number in 6 significant digits, or an empty cell for one not measured (not finite).
+std::string number_or_empty(double value);
+
+// A row built cell by cell beside its column names, so that a header and its
+// row cannot drift apart. Text with a comma is quoted.
+class CsvRow {
+ public:
+  CsvRow& add(std::string column, double value) { return text(std::move(column), number_or_empty(value)); }
+  CsvRow& add(std::string column, std::integral auto value) {
+    return text(std::move(column), std::to_string(value));
+  }
+  CsvRow& add(std::string column, const std::string& value) { return text(std::move(column), value); }
+  CsvRow& add(std::string column, const char* value) { return text(std::move(column), value); }
+  [[nodiscard]] std::string header() const;
+  [[nodiscard]] std::string line() const;
+
+ private:
+  CsvRow& text(std::string column, std::string cell);
+  std::vector<std::string> columns_, cells_;
+};
 
 // Splits one CSV line into cells, removing the quotes of quoted cells.
 std::vector<std::string> split_csv_line(const std::string& line);

@@ -1,0 +1,188 @@
+// fig2: Figure 2 of Bizon et al. (1998), lambda* = lambda/H against f* at
+// Gamma = 3 for N = 2.71 and 5.42 in L = 100 D (configs/sweeps/fig2.toml), and
+// the paper's two statements about it:
+//   collapse  "Scaling in this way collapses these data": at every f* run at both
+//             depths, lambda* agrees within kCollapseTolerance of their mean
+//             (relative RMS over those f*), fixed before the runs;
+//   kink      "the same change in behavior at f* ~ 0.5": a continuous two-piece
+//             line in log lambda* against log f* (broken_line_fit.hpp) through
+//             both depths has its break within kKinkWindow of 0.5 and slopes that
+//             differ by more than kSlopeSigmas standard errors.
+// Points with lambda > L/2 are flagged and left out of both (the paper: the
+// wavelength differs with the box only there); flat or disordered points, and
+// points not settled, are left out and counted.
+//
+//   fig2 run [--jobs J] | point NAME | list | verdict   (model/run/sweep_cli.hpp)
+//
+// Writes data/fig2/summary.csv (one row per point), data/fig2/curve.csv (the
+// points used, by depth and f*, with their error bars: gnuplot's input) and
+// data/fig2/verdict.csv.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "model/io/atomic_file.hpp"
+#include "model/io/csv_table.hpp"
+#include "model/observe/broken_line_fit.hpp"
+#include "model/run/sweep_cli.hpp"
+
+using namespace granular;
+
+namespace {
+
+constexpr double kCollapseTolerance = 0.15;  // relative RMS difference of lambda* between the depths
+constexpr double kPaperKink = 0.5;
+constexpr double kKinkWindow = 0.1;   // "near f* ~ 0.5": the break within [0.4, 0.6]
+constexpr double kSlopeSigmas = 2.0;  // the slopes differ by more than this many standard errors
+
+struct CurvePoint {
+  double f_star = 0.0, lambda_star = 0.0, sigma = 0.0;
+  int seeds = 0;
+};
+
+int verdict(const Sweep& sweep) {
+  const CsvTable t = CsvTable::read(sweep.out_dir + "/summary.csv");
+  // Per depth and f*: the settled patterned points' lambda* over seeds.
+  struct Acc {
+    std::vector<double> values, window_spreads;
+  };
+  std::map<double, std::map<double, Acc>> by_depth;
+  int not_settled = 0, unpatterned = 0, too_long = 0;
+  double core_hours = 0.0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    core_hours += t.number(r, "core_hours");
+    if (t.cell(r, "settled") != "yes") {
+      ++not_settled;
+      continue;
+    }
+    const std::string pattern = t.cell(r, "pattern");
+    if (pattern == "flat" || pattern == "disordered") {
+      ++unpatterned;
+      continue;
+    }
+    if (t.number(r, "lambda_over_box") > 0.5) {
+      ++too_long;
+      continue;
+    }
+    Acc& a = by_depth[std::round(t.number(r, "depth") * 100.0) / 100.0][t.number(r, "f_star")];
+    a.values.push_back(t.number(r, "lambda_star"));
+    a.window_spreads.push_back(t.number(r, "lambda_star_spread"));
+  }
+  // Error bar: the window's cycle-to-cycle spread with the spread over seeds
+  // (where replicas exist; elsewhere the depth's median replica spread).
+  std::map<double, std::vector<CurvePoint>> curves;
+  for (const auto& [depth, points] : by_depth) {
+    std::vector<double> seed_spreads;
+    for (const auto& [f, a] : points) {
+      if (a.values.size() < 2) continue;
+      double m = 0.0, v = 0.0;
+      for (double x : a.values) m += x / static_cast<double>(a.values.size());
+      for (double x : a.values) v += (x - m) * (x - m) / static_cast<double>(a.values.size() - 1);
+      seed_spreads.push_back(std::sqrt(v));
+    }
+    std::sort(seed_spreads.begin(), seed_spreads.end());
+    const double typical_seed = seed_spreads.empty() ? 0.0 : seed_spreads[seed_spreads.size() / 2];
+    for (const auto& [f, a] : points) {
+      CurvePoint c{f, 0.0, 0.0, static_cast<int>(a.values.size())};
+      double window = 0.0, v = 0.0;
+      for (double x : a.values) c.lambda_star += x / static_cast<double>(a.values.size());
+      for (double s : a.window_spreads) window += s * s / static_cast<double>(a.window_spreads.size());
+      for (double x : a.values) v += (x - c.lambda_star) * (x - c.lambda_star);
+      const double seed = a.values.size() > 1 ? std::sqrt(v / static_cast<double>(a.values.size() - 1)) : typical_seed;
+      c.sigma = std::sqrt(window + seed * seed);
+      curves[depth].push_back(c);
+    }
+  }
+  std::ostringstream curve;
+  curve << "# Figure 2: lambda* = lambda/H (dimensionless) against f* at Gamma = 3, settled patterned points with "
+           "lambda <= L/2; sigma combines the window's spread and the seeds'\n"
+        << "depth,f_star,lambda_star,sigma,seeds\n";
+  for (const auto& [depth, points] : curves)
+    for (const CurvePoint& c : points)
+      curve << depth << ',' << c.f_star << ',' << c.lambda_star << ',' << c.sigma << ',' << c.seeds << '\n';
+  write_text_atomically(sweep.out_dir + "/curve.csv", curve.str());
+
+  std::printf("Figure 2 (%s): %zu rows; left out: %d not settled, %d flat or disordered, %d with lambda > L/2; "
+              "%.2f core-hours in all\n",
+              sweep.preset.c_str(), t.rows(), not_settled, unpatterned, too_long, core_hours);
+  std::ostringstream verdicts;
+  verdicts << "# the statements of Figure 2 and their verdicts (experiments/fig2.cpp); cost in core-hours\n"
+           << "statement,paper,ours,uncertainty,tolerance,verdict,points,cost_core_hours\n";
+
+  // Collapse: the f* run at both depths.
+  std::string collapse = "not yet decided";
+  double rms = NAN;
+  int shared = 0;
+  if (curves.size() == 2) {
+    const auto& lo = curves.begin()->second;
+    const auto& hi = std::next(curves.begin())->second;
+    double sum = 0.0;
+    for (const CurvePoint& a : lo)
+      for (const CurvePoint& b : hi)
+        if (std::abs(a.f_star - b.f_star) < 1e-9) {
+          const double rel = (a.lambda_star - b.lambda_star) / (0.5 * (a.lambda_star + b.lambda_star));
+          sum += rel * rel;
+          ++shared;
+          std::printf("  f* = %.3f: lambda* %.3f +- %.3f (N = %.2f) and %.3f +- %.3f (N = %.2f): %+.1f %%\n",
+                      a.f_star, a.lambda_star, a.sigma, curves.begin()->first, b.lambda_star, b.sigma,
+                      std::next(curves.begin())->first, 100.0 * rel);
+        }
+    if (shared >= 3) {
+      rms = std::sqrt(sum / shared);
+      collapse = rms <= kCollapseTolerance ? "agrees" : "differs";
+    }
+  }
+  std::printf("collapse: relative RMS difference of lambda* between the depths %.3f over %d f* (tolerance %.2f): %s\n",
+              rms, shared, kCollapseTolerance, collapse.c_str());
+  verdicts << "lambda* collapses over depth,collapse," << number_or_empty(rms) << ",," << kCollapseTolerance << ','
+           << collapse << ',' << shared << ',' << core_hours << '\n';
+
+  // Kink: both depths together.
+  std::vector<CurvePoint> all;
+  for (const auto& [_, points] : curves) all.insert(all.end(), points.begin(), points.end());
+  std::sort(all.begin(), all.end(), [](const CurvePoint& a, const CurvePoint& b) { return a.f_star < b.f_star; });
+  // Equal f* at the two depths: nudge the second by a hair so x stays increasing
+  // (the fit weighs each point; the order of equal x does not matter).
+  std::vector<double> x, y, s;
+  for (const CurvePoint& c : all) {
+    double lx = std::log(c.f_star);
+    if (!x.empty() && lx <= x.back()) lx = x.back() + 1e-9;
+    x.push_back(lx);
+    y.push_back(std::log(c.lambda_star));
+    s.push_back(std::max(c.sigma, 0.01 * c.lambda_star) / c.lambda_star);  // sigma of log: at least 1 %
+  }
+  std::string kink = "not yet decided";
+  if (x.size() >= 7) {
+    const BrokenLineFit fit = fit_broken_line(x, y, s, 3);
+    const double at = std::exp(fit.break_x), lo = std::exp(fit.break_low), hi = std::exp(fit.break_high);
+    const double dslope = fit.slope_above - fit.slope_below;
+    const double dslope_err = std::hypot(fit.slope_above_error, fit.slope_below_error);
+    const bool near = std::abs(at - kPaperKink) <= kKinkWindow;
+    const bool bends = std::abs(dslope) > kSlopeSigmas * dslope_err;
+    kink = near && bends ? "agrees" : "differs";
+    std::printf("kink: break at f* = %.3f (%.3f .. %.3f), slopes %.3f +- %.3f below and %.3f +- %.3f above "
+                "(log-log, %d points); paper %.2f +- %.2f: %s\n",
+                at, lo, hi, fit.slope_below, fit.slope_below_error, fit.slope_above, fit.slope_above_error,
+                fit.points, kPaperKink, kKinkWindow, kink.c_str());
+    verdicts << "slope of lambda*(f*) changes near f* = 0.5,0.5," << at << ',' << lo << " .. " << hi << ','
+             << kKinkWindow << ',' << kink << ',' << fit.points << ',' << core_hours << '\n';
+    verdicts << "slopes below and above the break (log-log),," << fit.slope_below << " / " << fit.slope_above << ','
+             << fit.slope_below_error << " / " << fit.slope_above_error << ",differ by > " << kSlopeSigmas
+             << " sigma," << (bends ? "yes" : "no") << ',' << fit.points << ',' << core_hours << '\n';
+  } else {
+    std::printf("kink: %zu usable points, fewer than 7: not yet decided\n", x.size());
+    verdicts << "slope of lambda*(f*) changes near f* = 0.5,0.5,,," << kKinkWindow << ",not yet decided," << x.size()
+             << ',' << core_hours << '\n';
+  }
+  write_text_atomically(sweep.out_dir + "/verdict.csv", verdicts.str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return sweep_main(argc, argv, {"fig2", "fig2: Figure 2, lambda* against f* at two depths (Bizon et al. 1998)",
+                                 "configs/sweeps/fig2.toml", verdict});
+}

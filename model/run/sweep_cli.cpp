@@ -1,0 +1,155 @@
+#include "model/run/sweep_cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "model/io/csv_table.hpp"
+
+extern char** environ;
+
+namespace granular {
+
+std::vector<int> run_processes(const std::vector<std::vector<std::string>>& commands, int jobs) {
+  std::vector<int> status(commands.size(), -1);
+  std::vector<std::pair<pid_t, std::size_t>> running;
+  std::size_t next = 0;
+  bool forwarded = false;
+  while (next < commands.size() || !running.empty()) {
+    while (!stop_requested() && next < commands.size() && static_cast<int>(running.size()) < jobs) {
+      std::vector<char*> argv;
+      for (const std::string& a : commands[next]) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      pid_t pid = 0;
+      if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
+        status[next++] = 127;
+        continue;
+      }
+      running.emplace_back(pid, next++);
+    }
+    if (stop_requested() && !forwarded) {
+      for (const auto& [pid, _] : running) ::kill(pid, SIGTERM);
+      forwarded = true;
+    }
+    if (running.empty()) break;
+    int ws = 0;
+    const pid_t done = ::waitpid(-1, &ws, WNOHANG);
+    if (done <= 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      continue;
+    }
+    for (auto it = running.begin(); it != running.end(); ++it)
+      if (it->first == done) {
+        status[it->second] = WIFEXITED(ws) ? WEXITSTATUS(ws) : 128 + WTERMSIG(ws);
+        running.erase(it);
+        break;
+      }
+  }
+  return status;
+}
+
+namespace {
+
+std::string self_path(const char* argv0) {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(argv0) : self.string();
+}
+
+std::string status_of(const Sweep& sweep, const SweepPoint& pt) {
+  if (point_recorded(sweep, pt)) {
+    const CsvTable row = CsvTable::read(point_paths(sweep, pt).row);
+    return "recorded: " + row.cell(0, "cycles") + " cycles, " + row.cell(0, "pattern") + ", " +
+           (row.cell(0, "settled") == "yes" ? "settled" : "at its cap");
+  }
+  if (std::filesystem::exists(checkpoint_path(point_paths(sweep, pt).folder))) return "partial (has a checkpoint)";
+  return "not run";
+}
+
+}  // namespace
+
+int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
+  CLI::App app{claim.summary};
+  app.require_subcommand(1);
+  std::string preset = "paper", root = "data";
+  int jobs = 2;
+  std::vector<std::string> names;
+  std::string one;
+  const auto common = [&](CLI::App* c) {
+    c->add_option("--preset", preset, "paper or quick (a preset of " + claim.sweep_file + ")");
+    c->add_option("--root", root, "the folder that holds the outputs (ROOT/" + claim.name + ")");
+  };
+  auto* list_cmd = app.add_subcommand("list", "the points and whether each is recorded");
+  common(list_cmd);
+  auto* run_cmd = app.add_subcommand("run", "run the points not yet recorded, then the summary and the verdict");
+  common(run_cmd);
+  run_cmd->add_option("--jobs", jobs, "points at a time")->check(CLI::Range(1, 64));
+  run_cmd->add_option("points", names, "only these points (names or indices)");
+  auto* point_cmd = app.add_subcommand("point", "run one point in this process");
+  common(point_cmd);
+  point_cmd->add_option("point", one, "a name or an index")->required();
+  auto* analyse_cmd = app.add_subcommand("analyse", "a point's outputs from its checkpoint, without running it");
+  common(analyse_cmd);
+  analyse_cmd->add_option("point", one, "a name or an index")->required();
+  auto* verdict_cmd = app.add_subcommand("verdict", "the summary and the verdict from the recorded points");
+  common(verdict_cmd);
+  CLI11_PARSE(app, argc, argv);
+  std::string command = claim.name;
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  try {
+    const Sweep sweep = load_sweep(claim.sweep_file, preset, root);
+    if (*list_cmd) {
+      for (std::size_t k = 0; k < sweep.points.size(); ++k)
+        std::printf("%3zu %-40s %s\n", k, sweep.points[k].name.c_str(), status_of(sweep, sweep.points[k]).c_str());
+      return 0;
+    }
+    if (*point_cmd || *analyse_cmd) return run_sweep_point(sweep, find_point(sweep, one), point_cmd->parsed(), command);
+    if (*run_cmd) {
+      std::vector<std::size_t> chosen;
+      if (names.empty()) {
+        for (std::size_t k = 0; k < sweep.points.size(); ++k)
+          if (!point_recorded(sweep, sweep.points[k])) chosen.push_back(k);
+      } else {
+        for (const std::string& n : names) chosen.push_back(find_point(sweep, n));
+      }
+      std::printf("%s: %zu of %zu points to run, %d at a time\n", claim.name.c_str(), chosen.size(),
+                  sweep.points.size(), jobs);
+      std::fflush(stdout);
+      std::vector<std::vector<std::string>> commands;
+      const std::string self = self_path(argv[0]);
+      for (const std::size_t k : chosen)
+        commands.push_back({self, "point", sweep.points[k].name, "--preset", preset, "--root", root});
+      install_stop_handlers();
+      const std::vector<int> status = run_processes(commands, jobs);
+      bool failed = false, interrupted = stop_requested();
+      for (std::size_t i = 0; i < chosen.size(); ++i) {
+        if (status[i] == 0) continue;
+        if (status[i] == 130 || status[i] == -1) {
+          interrupted = true;
+          continue;
+        }
+        failed = true;
+        std::fprintf(stderr, "%s: point %s failed (exit status %d); the others went on\n", claim.name.c_str(),
+                     sweep.points[chosen[i]].name.c_str(), status[i]);
+      }
+      const std::vector<std::string> missing = write_sweep_summary(sweep);
+      if (!missing.empty()) std::printf("%s: %zu points not run yet\n", claim.name.c_str(), missing.size());
+      claim.verdict(sweep);
+      return failed ? 1 : interrupted ? 130 : 0;
+    }
+    write_sweep_summary(sweep);
+    return claim.verdict(sweep);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", claim.name.c_str(), e.what());
+    return 2;
+  }
+}
+
+}  // namespace granular
