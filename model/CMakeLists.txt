@@ -7,7 +7,9 @@
 #            layer flight and record, settling
 #   run      runs of scenes: scene files, checkpoints, the runner, snapshots,
 #            points run until settled, sweeps of points and their command line
-# granular_model is all four, for the drivers, the tests and the benchmark.
+#   theory   the one-ball model of the paper's heuristics (Gamma alone, in units
+#            of A and T; needs no part of the engine, only GSL's root finder)
+# granular_model is all of them, for the drivers, the tests and the benchmark.
 function(granular_part name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   add_library(granular_${name} STATIC ${sources})
@@ -28,8 +30,11 @@ target_link_libraries(granular_observe PUBLIC granular_engine granular_io GSL::g
 granular_part(run)
 target_link_libraries(granular_run PUBLIC granular_observe tomlplusplus::tomlplusplus CLI11::CLI11)
 
+granular_part(theory)
+target_link_libraries(granular_theory PUBLIC GSL::gsl)
+
 add_library(granular_model INTERFACE)
-target_link_libraries(granular_model INTERFACE granular_run)
+target_link_libraries(granular_model INTERFACE granular_run granular_theory)
 
 # The commit a binary was built from, for the provenance of every summary:
 # asked of git at every build (not only at configure time, which a plain
