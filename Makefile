@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig4 fig4-quick report clean
+.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -62,6 +62,14 @@ fig4-quick: build
 	@$(MAKE) --no-print-directory -j $(JOBS) fig1-quick-a fig1-quick-b fig1-quick-g
 	$(BIN)/fig4 --preset quick
 	gnuplot -e "data='data/quick/fig4'; out='figures/quick/fig4'" figures/fig4.gp
+
+# The transition claims gamma-c, fss, gamma-c2 and fss2 on the one-ball model of
+# the paper's heuristics (experiments/one_ball.cpp): builds only its driver and
+# runs in milliseconds; writes data/one_ball/summary.csv and flights.csv.
+one-ball: deps
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
+	@cmake --build $(BUILD) -j $(JOBS) --target one_ball
+	$(BIN)/one_ball
 
 fig1-paper-%:
 	$(BIN)/fig1 run $* --preset paper
