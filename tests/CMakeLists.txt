@@ -21,3 +21,8 @@ foreach(src IN LISTS test_sources slow_sources)
     gtest_discover_tests(${name} PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# The claim drivers that tests run end to end through their command line.
+target_compile_definitions(test_sweep PRIVATE GRANULAR_FIG2_BINARY="$<TARGET_FILE:fig2>")
+add_dependencies(test_sweep fig2)
+

@@ -212,7 +212,9 @@ bool point_recorded(const Sweep& sweep, const SweepPoint& point) {
   const std::string row = point_paths(sweep, point).row;
   if (!std::filesystem::exists(row)) return false;
   const CsvTable t = CsvTable::read(row);
-  return t.rows() == 1 && (t.cell(0, "settled") == "yes" || t.number(0, "cycles") >= t.number(0, "cap"));
+  // The cap is the sweep's, not the row's: a point run to a cap that has since been raised goes on.
+  return t.rows() == 1 &&
+         (t.cell(0, "settled") == "yes" || t.number(0, "cycles") >= static_cast<double>(point.scene.cycles));
 }
 
 int run_sweep_point(const Sweep& sweep, std::size_t index, bool simulate, const std::string& command) {

@@ -20,7 +20,7 @@
 //
 // Points are named by their varied values in the order the file gives them:
 // "depth2.71_f_star0.2_seed1" (the key's last part, then the value). A point
-// is recorded when its row file exists and says it settled or reached its cap;
+// is recorded when its row file exists and says it settled or ran its cap;
 // a point whose values appear twice is refused.
 //
 // Outputs under out_dir: runs/NAME/ (the run folder), points/NAME.row.csv (its
@@ -63,7 +63,8 @@ struct PointPaths {
 };
 [[nodiscard]] PointPaths point_paths(const Sweep& sweep, const SweepPoint& point);
 
-// Recorded: its row says settled, or that it reached its cap.
+// Recorded: its row says settled, or that it ran the point's cap (the sweep's
+// cap now, so that raising it sends the point on).
 [[nodiscard]] bool point_recorded(const Sweep& sweep, const SweepPoint& point);
 
 // Runs one point (simulate = false: its outputs from its checkpoint) and writes

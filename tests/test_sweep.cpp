@@ -1,0 +1,253 @@
+// Sweeps (model/run/sweep.hpp, sweep_cli.hpp) and the two-piece fit
+// (model/observe/broken_line_fit.hpp): the expansion of a sweep file into
+// points, its errors, the process pool, a whole quick sweep end to end
+// (recorded points are skipped, a resumed point ends where an uninterrupted one
+// does), and the fit's break on synthetic data whose break is known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "model/io/csv_table.hpp"
+#include "model/observe/broken_line_fit.hpp"
+#include "model/run/sweep.hpp"
+#include "model/run/sweep_cli.hpp"
+#include "support.hpp"
+
+using namespace granular;
+using granular::testing::TempFolder;
+
+namespace {
+
+void write(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+const char* kBase = R"(
+[layer]
+depth = 2.71
+box = 8.0
+[drive]
+gamma = 3.0
+f_star = 0.44
+[initial]
+seed = 1
+[run]
+cycles = 4
+samples_per_cycle = 32
+checkpoint_every = 1
+)";
+
+// A sweep of two groups over the base above; `extra` is appended.
+std::string sweep_text(const std::string& base, const std::string& extra = "") {
+  return "[sweep]\nclaim = \"demo\"\nbase = \"" + base + "\"\n" + R"(
+[[points]]
+"drive.f_star" = [0.3, 0.6]
+"layer.depth" = [2.71, 5.42]
+seeds = [1, 2]
+[[points]]
+"material.mu" = 0.0
+[preset.paper]
+settle_window = 2
+settle_min_cycles = 4
+[preset.quick]
+settle_window = 1
+settle_min_cycles = 2
+set = { "run.cycles" = 2 }
+[[preset.quick.points]]
+"drive.f_star" = [0.3, 0.6]
+)" + extra;
+}
+
+struct SweepFiles {
+  TempFolder dir;
+  std::string base = dir.str("base.toml"), sweep = dir.str("sweep.toml");
+  explicit SweepFiles(const std::string& extra = "") {
+    write(base, kBase);
+    write(sweep, sweep_text(base, extra));
+  }
+};
+
+}  // namespace
+
+TEST(Sweep, ExpandsEachGroupAsTheProductOfItsListsTimesItsSeeds) {
+  const SweepFiles f;
+  const Sweep s = load_sweep(f.sweep, "paper", f.dir.str("out"));
+  ASSERT_EQ(s.points.size(), 2u * 2u * 2u + 1u);
+  // The last key varies fastest, then the seeds; keys in their sorted order.
+  EXPECT_EQ(s.points[0].name, "f_star0.3_depth2.71_seed1");
+  EXPECT_EQ(s.points[1].name, "f_star0.3_depth2.71_seed2");
+  EXPECT_EQ(s.points[2].name, "f_star0.3_depth5.42_seed1");
+  EXPECT_EQ(s.points[7].name, "f_star0.6_depth5.42_seed2");
+  EXPECT_EQ(s.points[8].name, "mu0_seed1");
+  EXPECT_DOUBLE_EQ(s.points[2].scene.f_star, 0.3);
+  EXPECT_EQ(s.points[2].scene.seed, 1u);
+  // layer.depth replaces the base's particles count: P = N L^2 phi / (pi / 6).
+  EXPECT_EQ(s.points[2].scene.particles, Scene::particles_for_depth(5.42, 8.0));
+  EXPECT_DOUBLE_EQ(s.points[8].scene.contact.mu, 0.0);
+  EXPECT_DOUBLE_EQ(s.points[0].scene.contact.mu, 0.5);  // the paper's, from the base
+  // Standard keys have columns of their own; only mu is a varied column.
+  EXPECT_EQ(s.varied_keys, std::vector<std::string>{"material.mu"});
+  EXPECT_EQ(s.out_dir, f.dir.str("out") + "/demo");
+  EXPECT_EQ(s.settle.window, 2);
+  EXPECT_EQ(find_point(s, "mu0_seed1"), 8u);
+  EXPECT_EQ(find_point(s, "3"), 3u);
+  EXPECT_THROW((void)find_point(s, "no_such_point"), std::runtime_error);
+}
+
+TEST(Sweep, APresetSetsKeysOnEveryPointAndMayReplaceTheGroups) {
+  const SweepFiles f;
+  const Sweep s = load_sweep(f.sweep, "quick", f.dir.str("out"));
+  ASSERT_EQ(s.points.size(), 2u);
+  EXPECT_EQ(s.points[1].name, "f_star0.6_seed1");
+  EXPECT_EQ(s.points[1].scene.cycles, 2);
+  EXPECT_EQ(s.out_dir, f.dir.str("out") + "/quick/demo");
+}
+
+TEST(Sweep, RefusesAnUnknownPresetAPointTwiceAndAnInvalidSceneNamingWhat) {
+  const SweepFiles f;
+  try {
+    (void)load_sweep(f.sweep, "huge");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("presets: paper, quick"), std::string::npos) << e.what();
+  }
+  const SweepFiles twice("[[points]]\n\"material.mu\" = 0.0\n");
+  EXPECT_THROW((void)load_sweep(twice.sweep, "paper"), std::runtime_error);
+  const SweepFiles bad("[[points]]\n\"material.epsilon\" = 1.5\n");
+  try {
+    (void)load_sweep(bad.sweep, "paper");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("material.epsilon"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("epsilon1.5_seed1"), std::string::npos) << e.what();
+  }
+  const SweepFiles not_a_key("[[points]]\n\"epsilon\" = 0.5\n");
+  EXPECT_THROW((void)load_sweep(not_a_key.sweep, "paper"), std::runtime_error);
+}
+
+TEST(Sweep, TheProcessPoolRunsEveryCommandAndReportsEachStatus) {
+  const std::vector<std::vector<std::string>> commands = {
+      {"/bin/sh", "-c", "exit 0"}, {"/bin/sh", "-c", "exit 3"}, {"/bin/sh", "-c", "kill -9 $$"},
+      {"/no/such/program"},        {"/bin/sh", "-c", "exit 0"}};
+  const std::vector<int> status = run_processes(commands, 2);
+  EXPECT_EQ(status, (std::vector<int>{0, 3, 128 + 9, 127, 0}));
+}
+
+TEST(Sweep, RunsAPointRecordsItsRowAndAResumedPointEndsAsAnUninterruptedOne) {
+  const SweepFiles f;
+  const Sweep whole = load_sweep(f.sweep, "paper", f.dir.str("whole"));
+  ASSERT_EQ(run_sweep_point(whole, 0, true, "test"), 0);
+  EXPECT_TRUE(point_recorded(whole, whole.points[0]));
+  const CsvTable row = CsvTable::read(point_paths(whole, whole.points[0]).row);
+  EXPECT_EQ(row.cell(0, "point"), "f_star0.3_depth2.71_seed1");
+  EXPECT_EQ(row.number(0, "cycles"), 4);
+  EXPECT_EQ(row.number(0, "cap"), 4);
+  EXPECT_NEAR(row.number(0, "depth"), 2.71, 0.02);
+
+  // The same point in two sessions: 2 cycles, then on to its cap of 4.
+  const Sweep split = load_sweep(f.sweep, "paper", f.dir.str("split"));
+  Sweep first = split;
+  first.points[0].scene.cycles = 2;
+  ASSERT_EQ(run_sweep_point(first, 0, true, "test"), 0);
+  EXPECT_FALSE(point_recorded(split, split.points[0]));  // its cap is 4
+  ASSERT_EQ(run_sweep_point(split, 0, true, "test"), 0);
+  const std::string a = granular::testing::read_text(point_paths(whole, whole.points[0]).states);
+  const std::string b = granular::testing::read_text(point_paths(split, split.points[0]).states);
+  EXPECT_EQ(a, b);
+  EXPECT_FALSE(a.empty());
+}
+
+TEST(Sweep, SummaryHoldsTheRecordedRowsAndListsTheOthers) {
+  const SweepFiles f;
+  const Sweep s = load_sweep(f.sweep, "quick", f.dir.str("out"));
+  ASSERT_EQ(run_sweep_point(s, 1, true, "test"), 0);
+  const std::vector<std::string> missing = write_sweep_summary(s);
+  EXPECT_EQ(missing, std::vector<std::string>{"f_star0.3_seed1"});
+  const CsvTable t = CsvTable::read(s.out_dir + "/summary.csv");
+  ASSERT_EQ(t.rows(), 1u);
+  EXPECT_EQ(t.cell(0, "point"), "f_star0.6_seed1");
+  ASSERT_FALSE(t.comments().empty());
+  EXPECT_NE(t.comments()[1].find("units"), std::string::npos);
+}
+
+// The quick preset of a claim driver, end to end through its own command line:
+// every point runs in a child process, the summary and the verdict are written,
+// and a second run finds nothing to do.
+TEST(Sweep, Fig2QuickPresetRunsEndToEndAndSkipsRecordedPoints) {
+  TempFolder out;
+  const std::string fig2 = GRANULAR_FIG2_BINARY;
+  const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + fig2 + " run --preset quick --root " +
+                          out.str() + " > " + out.str("log") + " 2>&1";
+  ASSERT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
+  const CsvTable t = CsvTable::read(out.str("quick/fig2/summary.csv"));
+  EXPECT_EQ(t.rows(), 4u);
+  EXPECT_TRUE(std::filesystem::exists(out.str("quick/fig2/verdict.csv")));
+  EXPECT_TRUE(std::filesystem::exists(out.str("quick/fig2/curve.csv")));
+  ASSERT_EQ(std::system(run.c_str()), 0);
+  EXPECT_NE(granular::testing::read_text(out.str("log")).find("0 of 4 points to run"), std::string::npos);
+}
+
+TEST(BrokenLineFit, FindsAKnownBreakInExactData) {
+  // log lambda* against log f*: slope -0.4 below f* = 0.5 and -1.1 above.
+  std::vector<double> x, y, s;
+  const double xb = std::log(0.5);
+  for (double f = 0.15; f <= 1.0001; f += 0.05) {
+    const double lx = std::log(f);
+    x.push_back(lx);
+    y.push_back(1.7 + (lx < xb ? -0.4 : -1.1) * (lx - xb));
+    s.push_back(0.02);
+  }
+  const BrokenLineFit fit = fit_broken_line(x, y, s, 3, 4000);
+  EXPECT_NEAR(std::exp(fit.break_x), 0.5, 0.002);
+  EXPECT_NEAR(fit.slope_below, -0.4, 1e-3);
+  EXPECT_NEAR(fit.slope_above, -1.1, 1e-3);
+  EXPECT_NEAR(fit.intercept, 1.7, 1e-3);
+  EXPECT_LT(fit.chi2, 1e-3);
+  EXPECT_LE(fit.break_low, xb);
+  EXPECT_GE(fit.break_high, xb);
+}
+
+TEST(BrokenLineFit, ItsIntervalHoldsTheTrueBreakInMostNoisyDrawsAndANoiseFreeLineHasNoBend) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.03);
+  const double xb = std::log(0.45);
+  int covered = 0;
+  constexpr int draws = 200;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<double> x, y, s;
+    for (double f = 0.15; f <= 1.0001; f += 0.05) {
+      const double lx = std::log(f);
+      x.push_back(lx);
+      y.push_back(1.5 + (lx < xb ? -0.3 : -1.2) * (lx - xb) + noise(rng));
+      s.push_back(0.03);
+    }
+    const BrokenLineFit fit = fit_broken_line(x, y, s, 3, 1000);
+    covered += fit.break_low <= xb && xb <= fit.break_high;
+  }
+  // A Delta chi2 = 1 interval covers about 68 %; allow the binomial spread of 200 draws.
+  EXPECT_GT(covered, draws * 55 / 100);
+  // One straight line: the two slopes agree within their errors.
+  std::vector<double> x, y, s;
+  for (double f = 0.15; f <= 1.0001; f += 0.05) {
+    x.push_back(std::log(f));
+    y.push_back(1.0 - 0.7 * std::log(f) + noise(rng));
+    s.push_back(0.03);
+  }
+  const BrokenLineFit line = fit_broken_line(x, y, s, 3, 1000);
+  EXPECT_LT(std::abs(line.slope_above - line.slope_below),
+            3.0 * std::hypot(line.slope_above_error, line.slope_below_error));
+}
+
+TEST(BrokenLineFit, RefusesTooFewPointsUnsortedXAndZeroSigma) {
+  const std::vector<double> x = {0, 1, 2, 3, 4}, y = {0, 1, 2, 3, 4}, s = {1, 1, 1, 1, 1};
+  EXPECT_THROW((void)fit_broken_line(x, y, s, 3), std::invalid_argument);
+  const std::vector<double> unsorted = {0, 2, 1, 3, 4};
+  EXPECT_THROW((void)fit_broken_line(unsorted, y, s, 2), std::invalid_argument);
+  const std::vector<double> zero = {1, 1, 0, 1, 1};
+  EXPECT_THROW((void)fit_broken_line(x, y, zero, 2), std::invalid_argument);
+}
