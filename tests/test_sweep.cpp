@@ -15,6 +15,9 @@
 #include "model/observe/broken_line_fit.hpp"
 #include "model/run/sweep.hpp"
 #include "model/run/sweep_cli.hpp"
+#include "model/run/continuation.hpp"
+#include "model/run/checkpoint.hpp"
+#include "model/io/hdf5_file.hpp"
 #include "support.hpp"
 
 using namespace granular;
@@ -250,4 +253,86 @@ TEST(BrokenLineFit, RefusesTooFewPointsUnsortedXAndZeroSigma) {
   EXPECT_THROW((void)fit_broken_line(unsorted, y, s, 2), std::invalid_argument);
   const std::vector<double> zero = {1, 1, 0, 1, 1};
   EXPECT_THROW((void)fit_broken_line(x, y, zero, 2), std::invalid_argument);
+}
+
+namespace {
+
+std::string ramp_sweep(const std::string& base) {
+  return "[sweep]\nclaim = \"ramp\"\nbase = \"" + base + "\"\n" + R"(
+[[ramps]]
+"drive.f_star" = 0.44
+ramp = "drive.gamma"
+values = [2.0, 3.0, 2.0]
+[preset.paper]
+settle_window = 1
+settle_min_cycles = 2
+)";
+}
+
+}  // namespace
+
+TEST(Sweep, ARampsStepsBeginEachFromTheFinalStateOfTheStepBefore) {
+  TempFolder dir;
+  write(dir.str("base.toml"), kBase);
+  write(dir.str("ramp.toml"), ramp_sweep(dir.str("base.toml")));
+  const Sweep s = load_sweep(dir.str("ramp.toml"), "paper", dir.str("out"));
+  ASSERT_EQ(s.points.size(), 3u);
+  EXPECT_EQ(s.points[0].name, "f_star0.44_seed1_step00_gamma2");
+  EXPECT_EQ(s.points[2].name, "f_star0.44_seed1_step02_gamma2");
+  EXPECT_EQ(s.points[0].continues_from, "");
+  EXPECT_EQ(s.points[2].continues_from, s.points[1].name);
+  EXPECT_DOUBLE_EQ(s.points[1].scene.gamma, 3.0);
+  EXPECT_EQ(s.varied_keys, std::vector<std::string>{});  // gamma and f* have columns of their own
+
+  // A step cannot begin before the one it continues is recorded.
+  EXPECT_THROW((void)run_sweep_point(s, 1, true, "test"), std::runtime_error);
+  ASSERT_EQ(run_sweep_point(s, 0, true, "test"), 0);
+  ASSERT_TRUE(point_recorded(s, s.points[0]));
+  const std::string first_cp = checkpoint_path(point_paths(s, s.points[0]).folder);
+  const H5File first = H5File::open_read(first_cp);
+  const double t_end = first.read_attribute<double>("/", "time");
+  EXPECT_NEAR(t_end / s.points[0].scene.period(), 4.0, 1e-12);
+
+  // The continuation's spheres are the first step's at its final time, at t = 0 of the next.
+  TempFolder other;
+  write_continuation(first_cp, s.points[1].scene, other.str("checkpoint.h5"));
+  const Restored before = load_checkpoint(first_cp, s.points[0].scene);
+  const Restored after = load_checkpoint(other.str("checkpoint.h5"), s.points[1].scene);
+  const std::vector<Vec3> r = before.simulation.positions_at(t_end), v = before.simulation.velocities_at(t_end);
+  ASSERT_EQ(after.simulation.particles().size(), r.size());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const Particle& p = after.simulation.particles()[i];
+    EXPECT_EQ(p.position, r[i]);
+    EXPECT_EQ(p.velocity, v[i]);
+    EXPECT_EQ(p.spin, before.simulation.particles()[i].spin);
+    EXPECT_EQ(p.id, before.simulation.particles()[i].id);
+    EXPECT_EQ(p.time, 0.0);
+  }
+  EXPECT_EQ(after.simulation.time(), 0.0);
+  EXPECT_TRUE(after.record.cycles.empty());
+
+  // The ramp runs on, and its steps record the drive they ran at.
+  ASSERT_EQ(run_sweep_point(s, 1, true, "test"), 0);
+  ASSERT_EQ(run_sweep_point(s, 2, true, "test"), 0);
+  // Its provenance names the state it began from (later checkpoints replace the first).
+  EXPECT_NE(granular::testing::read_text(point_paths(s, s.points[2]).provenance)
+                .find("continued from the final state of " + s.points[1].name),
+            std::string::npos);
+  write_sweep_summary(s);
+  const CsvTable t = CsvTable::read(s.out_dir + "/summary.csv");
+  ASSERT_EQ(t.rows(), 3u);
+  EXPECT_EQ(t.number(1, "gamma"), 3.0);
+}
+
+TEST(Sweep, AContinuationRefusesAnotherLayerAndATimeOffTheDrivePeriod) {
+  TempFolder dir;
+  write(dir.str("base.toml"), kBase);
+  write(dir.str("ramp.toml"), ramp_sweep(dir.str("base.toml")));
+  const Sweep s = load_sweep(dir.str("ramp.toml"), "paper", dir.str("out"));
+  ASSERT_EQ(run_sweep_point(s, 0, true, "test"), 0);
+  const std::string cp = checkpoint_path(point_paths(s, s.points[0]).folder);
+  Scene bigger = s.points[1].scene;
+  bigger.box = 9.0;
+  EXPECT_THROW(write_continuation(cp, bigger, dir.str("x/checkpoint.h5")), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir.str("x/checkpoint.h5")));
 }

@@ -12,6 +12,7 @@
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
 #include "model/io/provenance.hpp"
+#include "model/run/continuation.hpp"
 #include "model/run/scene_file.hpp"
 
 namespace granular {
@@ -85,6 +86,25 @@ Group read_group(const toml::table& t, const std::string& where) {
   return g;
 }
 
+// Every combination of a group's lists, the last key varying fastest.
+std::vector<std::vector<std::pair<std::string, const toml::node*>>> product(const Group& g) {
+  std::vector<std::vector<std::pair<std::string, const toml::node*>>> out;
+  std::vector<std::size_t> at(g.lists.size(), 0);
+  for (bool more = true; more;) {
+    auto& c = out.emplace_back();
+    for (std::size_t k = 0; k < g.lists.size(); ++k) c.emplace_back(g.lists[k].first, g.lists[k].second[at[k]]);
+    more = false;
+    for (std::size_t k = g.lists.size(); k-- > 0;) {
+      if (++at[k] < g.lists[k].second.size()) {
+        more = true;
+        break;
+      }
+      at[k] = 0;
+    }
+  }
+  return out;
+}
+
 std::string leaf(const std::string& key) { return key.substr(key.find('.') + 1); }
 
 const toml::table& table_at(const toml::table& root, const std::string& name, const std::string& where) {
@@ -100,6 +120,19 @@ std::string scene_value(const Scene& scene, const std::string& key) {
   const toml::node* n = t[table][name].node();
   return n ? value_text(*n) : "";
 }
+
+// The scene of a point: the base with the point's keys set, validated.
+Scene point_scene(const toml::table& base, const std::vector<std::pair<std::string, const toml::node*>>& keys,
+                  std::int64_t seed, const std::string& path, const std::string& name, const std::string& where) {
+  toml::table scene = base;
+  for (const auto& [key, value] : keys) set_key(scene, key, *value, where);
+  set_key(scene, "initial.seed", toml::value<std::int64_t>(seed), where);
+  std::ostringstream text;
+  text << scene;
+  return parse_scene(text.str(), path + ", point " + name);
+}
+
+std::string two_digits(std::size_t k) { return (k < 10 ? "0" : "") + std::to_string(k); }
 
 }  // namespace
 
@@ -144,9 +177,12 @@ Sweep load_sweep(const std::string& path, const std::string& preset, const std::
 
   const toml::array* groups = (*p)["points"].as_array();
   if (!groups) groups = file["points"].as_array();
-  if (!groups || groups->empty()) throw std::runtime_error(path + ": no [[points]]");
+  const toml::array* ramps = (*p)["ramps"].as_array();
+  if (!ramps) ramps = file["ramps"].as_array();
+  if ((!groups || groups->empty()) && (!ramps || ramps->empty()))
+    throw std::runtime_error(path + ": no [[points]] and no [[ramps]]");
   std::set<std::string> names;
-  for (std::size_t gi = 0; gi < groups->size(); ++gi) {
+  for (std::size_t gi = 0; groups && gi < groups->size(); ++gi) {
     const std::string where = path + ": points group " + std::to_string(gi + 1);
     const toml::table* gt = (*groups)[gi].as_table();
     if (!gt) throw std::runtime_error(where + " is not a table");
@@ -155,36 +191,59 @@ Sweep load_sweep(const std::string& path, const std::string& preset, const std::
       if (!kStandardKeys.contains(key) && std::find(s.varied_keys.begin(), s.varied_keys.end(), key) == s.varied_keys.end())
         s.varied_keys.push_back(key);
     // The cartesian product, the last key varying fastest, then the seeds.
-    std::vector<std::size_t> at(g.lists.size(), 0);
-    for (bool more = true; more;) {
+    for (const auto& combination : product(g)) {
       for (const std::int64_t seed : g.seeds) {
-        toml::table scene = base_scene;
         SweepPoint pt;
-        for (std::size_t k = 0; k < g.lists.size(); ++k) {
-          const auto& [key, values] = g.lists[k];
-          set_key(scene, key, *values[at[k]], where);
-          pt.values.emplace_back(key, value_text(*values[at[k]]));
-          pt.name += leaf(key) + value_text(*values[at[k]]) + "_";
+        for (const auto& [key, value] : combination) {
+          pt.values.emplace_back(key, value_text(*value));
+          pt.name += leaf(key) + value_text(*value) + "_";
         }
-        set_key(scene, "initial.seed", toml::value<std::int64_t>(seed), where);
         pt.name += "seed" + std::to_string(seed);
         if (!names.insert(pt.name).second) throw std::runtime_error(where + ": the point " + pt.name + " appears twice");
-        std::ostringstream text;
-        text << scene;
-        try {
-          pt.scene = parse_scene(text.str(), path + ", point " + pt.name);
-        } catch (const std::exception& e) {
-          throw std::runtime_error(e.what());
-        }
+        pt.scene = point_scene(base_scene, combination, seed, path, pt.name, where);
         s.points.push_back(std::move(pt));
       }
-      more = false;
-      for (std::size_t k = g.lists.size(); k-- > 0;) {
-        if (++at[k] < g.lists[k].second.size()) {
-          more = true;
-          break;
+    }
+  }
+  // Ramps: per combination and seed, the steps in order.
+  for (std::size_t ri = 0; ramps && ri < ramps->size(); ++ri) {
+    const std::string where = path + ": ramp " + std::to_string(ri + 1);
+    const toml::table* rt = ramps->at(ri).as_table();
+    if (!rt) throw std::runtime_error(where + " is not a table");
+    toml::table lists = *rt;
+    const std::string key = lists["ramp"].value_or(std::string{});
+    const toml::array* values = lists["values"].as_array();
+    if (key.empty() || !values || values->empty())
+      throw std::runtime_error(where + ": needs ramp (a scene key) and values (a list)");
+    split_key(key, where);
+    if (std::find(s.varied_keys.begin(), s.varied_keys.end(), key) == s.varied_keys.end() && !kStandardKeys.contains(key))
+      s.varied_keys.push_back(key);
+    lists.erase("ramp");
+    const toml::array steps = *values;
+    lists.erase("values");
+    const Group g = read_group(lists, where);
+    for (const auto& [k, _] : g.lists)
+      if (!kStandardKeys.contains(k) && std::find(s.varied_keys.begin(), s.varied_keys.end(), k) == s.varied_keys.end())
+        s.varied_keys.push_back(k);
+    for (auto combination : product(g)) {
+      for (const std::int64_t seed : g.seeds) {
+        std::string stem;
+        for (const auto& [k, value] : combination) stem += leaf(k) + value_text(*value) + "_";
+        stem += "seed" + std::to_string(seed);
+        std::string previous;
+        for (std::size_t k = 0; k < steps.size(); ++k) {
+          SweepPoint pt;
+          auto keys = combination;
+          keys.emplace_back(key, &steps[k]);
+          for (const auto& [kk, value] : keys) pt.values.emplace_back(kk, value_text(*value));
+          pt.name = stem + "_step" + two_digits(k) + "_" + leaf(key) + value_text(steps[k]);
+          if (!names.insert(pt.name).second)
+            throw std::runtime_error(where + ": the point " + pt.name + " appears twice");
+          pt.scene = point_scene(base_scene, keys, seed, path, pt.name, where);
+          pt.continues_from = previous;
+          previous = pt.name;
+          s.points.push_back(std::move(pt));
         }
-        at[k] = 0;
       }
     }
   }
@@ -221,6 +280,17 @@ int run_sweep_point(const Sweep& sweep, std::size_t index, bool simulate, const 
   const SweepPoint& pt = sweep.points.at(index);
   const PointPaths paths = point_paths(sweep, pt);
   std::filesystem::create_directories(sweep.out_dir + "/points");
+  if (!pt.continues_from.empty() && simulate && !std::filesystem::exists(checkpoint_path(paths.folder))) {
+    const SweepPoint& before = sweep.points.at(find_point(sweep, pt.continues_from));
+    if (!point_recorded(sweep, before))
+      throw std::runtime_error("ramp step " + pt.name + " begins from the final state of " + before.name +
+                               ", which is not recorded yet: run that step first");
+    std::filesystem::create_directories(paths.folder);
+    const FolderLock lock(paths.folder);  // released before run_point takes it
+    write_continuation(checkpoint_path(point_paths(sweep, before).folder), pt.scene, checkpoint_path(paths.folder),
+                       [&](H5File& f) { open_layer_record(pt.scene, "", false).write(f); });
+    append_provenance(paths.provenance, "continued from the final state of " + before.name);
+  }
   const PointPlan plan{.name = sweep.claim + " " + pt.name,
                        .scene = pt.scene,
                        .folder = paths.folder,

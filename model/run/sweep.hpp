@@ -17,9 +17,15 @@
 //   settle_min_cycles = 100
 //   set = { "run.cycles" = 800 }       # scene keys set on every point, before the point's own
 //   # [[preset.quick.points]]          # a preset may replace the sweep's groups with its own
+//   [[ramps]]                          # ramps: for each combination of its lists and seeds,
+//   "drive.f_star" = [0.44]            # the steps of `ramp` over `values`, in order, each step
+//   ramp = "drive.gamma"               # continuing from the final state of the step before
+//   values = [2.0, 2.4, 2.8, 2.4, 2.0] # (continuation.hpp), as an experiment ramps its drive
+//   seeds = [1]                        # (a preset may replace them too: [[preset.quick.ramps]])
 //
 // Points are named by their varied values in the order the file gives them:
-// "depth2.71_f_star0.2_seed1" (the key's last part, then the value). A point
+// "f_star0.2_depth2.71_seed1" (the key's last part, then the value, keys in
+// sorted order); a ramp's steps "f_star0.44_seed1_step03_gamma2.8". A point
 // is recorded when its row file exists and says it settled or ran its cap;
 // a point whose values appear twice is refused.
 //
@@ -39,8 +45,9 @@ namespace granular {
 
 struct SweepPoint {
   std::string name;
-  std::vector<std::pair<std::string, std::string>> values;  // varied key -> value as written, in file order
+  std::vector<std::pair<std::string, std::string>> values;  // varied key -> value as written
   Scene scene;
+  std::string continues_from;  // a ramp step's previous step, by name; "" for every other point
 };
 
 struct Sweep {
@@ -68,7 +75,9 @@ struct PointPaths {
 [[nodiscard]] bool point_recorded(const Sweep& sweep, const SweepPoint& point);
 
 // Runs one point (simulate = false: its outputs from its checkpoint) and writes
-// its outputs and row. Returns 0, or 130 when interrupted.
+// its outputs and row. Returns 0, or 130 when interrupted. A ramp step not yet
+// begun begins from its previous step's final state, which must be recorded
+// (std::runtime_error otherwise, naming both).
 int run_sweep_point(const Sweep& sweep, std::size_t index, bool simulate, const std::string& command);
 
 // summary.csv from the points' rows (in the sweep's order; points not yet run

@@ -92,9 +92,9 @@ int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
   common(run_cmd);
   run_cmd->add_option("--jobs", jobs, "points at a time")->check(CLI::Range(1, 64));
   run_cmd->add_option("points", names, "only these points (names or indices)");
-  auto* point_cmd = app.add_subcommand("point", "run one point in this process");
+  auto* point_cmd = app.add_subcommand("point", "run points in this process, one after the other");
   common(point_cmd);
-  point_cmd->add_option("point", one, "a name or an index")->required();
+  point_cmd->add_option("points", names, "names or indices (a ramp's steps in order)")->required();
   auto* analyse_cmd = app.add_subcommand("analyse", "a point's outputs from its checkpoint, without running it");
   common(analyse_cmd);
   analyse_cmd->add_option("point", one, "a name or an index")->required();
@@ -110,7 +110,12 @@ int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
         std::printf("%3zu %-40s %s\n", k, sweep.points[k].name.c_str(), status_of(sweep, sweep.points[k]).c_str());
       return 0;
     }
-    if (*point_cmd || *analyse_cmd) return run_sweep_point(sweep, find_point(sweep, one), point_cmd->parsed(), command);
+    if (*analyse_cmd) return run_sweep_point(sweep, find_point(sweep, one), false, command);
+    if (*point_cmd) {
+      for (const std::string& n : names)
+        if (const int status = run_sweep_point(sweep, find_point(sweep, n), true, command); status != 0) return status;
+      return 0;
+    }
     if (*run_cmd) {
       std::vector<std::size_t> chosen;
       if (names.empty()) {
@@ -119,25 +124,39 @@ int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
       } else {
         for (const std::string& n : names) chosen.push_back(find_point(sweep, n));
       }
-      std::printf("%s: %zu of %zu points to run, %d at a time\n", claim.name.c_str(), chosen.size(),
-                  sweep.points.size(), jobs);
-      std::fflush(stdout);
       std::vector<std::vector<std::string>> commands;
       const std::string self = self_path(argv[0]);
-      for (const std::size_t k : chosen)
-        commands.push_back({self, "point", sweep.points[k].name, "--preset", preset, "--root", root});
+      // A ramp's steps in one command, in order: each begins from the one before.
+      std::vector<std::vector<std::size_t>> tasks;
+      for (const std::size_t k : chosen) {
+        const std::string& before = sweep.points[k].continues_from;
+        if (!before.empty() && !tasks.empty() && sweep.points[tasks.back().back()].name == before)
+          tasks.back().push_back(k);
+        else
+          tasks.push_back({k});
+      }
+      std::printf("%s: %zu of %zu points to run, in %zu tasks, %d at a time\n", claim.name.c_str(), chosen.size(),
+                  sweep.points.size(), tasks.size(), jobs);
+      std::fflush(stdout);
+      for (const auto& task : tasks) {
+        std::vector<std::string> c = {self, "point"};
+        for (const std::size_t k : task) c.push_back(sweep.points[k].name);
+        c.insert(c.end(), {"--preset", preset, "--root", root});
+        commands.push_back(std::move(c));
+      }
       install_stop_handlers();
       const std::vector<int> status = run_processes(commands, jobs);
       bool failed = false, interrupted = stop_requested();
-      for (std::size_t i = 0; i < chosen.size(); ++i) {
+      for (std::size_t i = 0; i < tasks.size(); ++i) {
         if (status[i] == 0) continue;
         if (status[i] == 130 || status[i] == -1) {
           interrupted = true;
           continue;
         }
         failed = true;
-        std::fprintf(stderr, "%s: point %s failed (exit status %d); the others went on\n", claim.name.c_str(),
-                     sweep.points[chosen[i]].name.c_str(), status[i]);
+        std::fprintf(stderr, "%s: %s %s failed (exit status %d); the others went on\n", claim.name.c_str(),
+                     tasks[i].size() > 1 ? "the ramp from" : "point", sweep.points[tasks[i].front()].name.c_str(),
+                     status[i]);
       }
       const std::vector<std::string> missing = write_sweep_summary(sweep);
       if (!missing.empty()) std::printf("%s: %zu points not run yet\n", claim.name.c_str(), missing.size());

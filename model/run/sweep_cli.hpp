@@ -6,8 +6,8 @@
 //   CLAIM run     [--preset P] [--root R] [--jobs J] [POINT ...]
 //                 runs the points not yet recorded (or those named), J processes at a time,
 //                 then writes summary.csv and prints the verdict
-//   CLAIM point   POINT [--preset P] [--root R]  one point in this process (what run and a
-//                                                 batch task start)
+//   CLAIM point   POINT... [--preset P] [--root R]  points in this process, in order (what run and a
+//                                                 batch task start; a ramp is one task)
 //   CLAIM analyse POINT ...                       a point's outputs from its checkpoint
 //   CLAIM verdict [--preset P] [--root R]        summary.csv and the verdict, from what is recorded
 //
