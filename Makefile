@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig4 fig4-quick one-ball report clean
+.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -30,6 +30,7 @@ PANELS := a b c e f g h
 all: build
 	@$(MAKE) --no-print-directory fig1
 	@$(MAKE) --no-print-directory fig4
+	@$(MAKE) --no-print-directory fig2-run
 	$(BIN)/report --preset paper
 
 fig1: build
@@ -62,6 +63,21 @@ fig4-quick: build
 	@$(MAKE) --no-print-directory -j $(JOBS) fig1-quick-a fig1-quick-b fig1-quick-g
 	$(BIN)/fig4 --preset quick
 	gnuplot -e "data='data/quick/fig4'; out='figures/quick/fig4'" figures/fig4.gp
+
+# Figure 2: the sweep of configs/sweeps/fig2.toml (experiments/fig2.cpp). fig2
+# redraws it and reprints its verdicts from the recorded points in seconds;
+# fig2-run runs the points not yet recorded (tens of core-hours at paper scale;
+# JOBS at a time, each resuming its checkpoint), then redraws.
+fig2: build
+	$(BIN)/fig2 verdict
+	gnuplot -e "data='data/fig2'; fig1='data/fig1'; out='figures/fig2'" figures/fig2.gp
+
+fig2-run: build
+	$(BIN)/fig2 run --jobs $(JOBS)
+	@$(MAKE) --no-print-directory fig2
+
+fig2-quick: build
+	$(BIN)/fig2 run --preset quick --jobs $(JOBS)
 
 # The transition claims gamma-c, fss, gamma-c2 and fss2 on the one-ball model of
 # the paper's heuristics (experiments/one_ball.cpp): builds only its driver and
