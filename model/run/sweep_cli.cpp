@@ -88,6 +88,9 @@ int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
   };
   auto* list_cmd = app.add_subcommand("list", "the points and whether each is recorded");
   common(list_cmd);
+  bool pending = false;
+  list_cmd->add_flag("--pending", pending,
+                     "only the points not recorded: a line per task, its point names (a ramp's steps together)");
   auto* run_cmd = app.add_subcommand("run", "run the points not yet recorded, then the summary and the verdict");
   common(run_cmd);
   run_cmd->add_option("--jobs", jobs, "points at a time")->check(CLI::Range(1, 64));
@@ -106,8 +109,22 @@ int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
   try {
     const Sweep sweep = load_sweep(claim.sweep_file, preset, root);
     if (*list_cmd) {
-      for (std::size_t k = 0; k < sweep.points.size(); ++k)
-        std::printf("%3zu %-40s %s\n", k, sweep.points[k].name.c_str(), status_of(sweep, sweep.points[k]).c_str());
+      // --pending: the points not recorded, one line per task as run groups them (a ramp's steps on one line).
+      std::string task, last;
+      for (std::size_t k = 0; k < sweep.points.size(); ++k) {
+        const SweepPoint& pt = sweep.points[k];
+        if (!pending) {
+          std::printf("%3zu %-40s %s\n", k, pt.name.c_str(), status_of(sweep, pt).c_str());
+        } else if (!point_recorded(sweep, pt)) {
+          if (!task.empty() && (pt.continues_from.empty() || pt.continues_from != last)) {
+            std::printf("%s\n", task.c_str());
+            task.clear();
+          }
+          task += (task.empty() ? "" : " ") + pt.name;
+          last = pt.name;
+        }
+      }
+      if (!task.empty()) std::printf("%s\n", task.c_str());
       return 0;
     }
     if (*analyse_cmd) return run_sweep_point(sweep, find_point(sweep, one), false, command);

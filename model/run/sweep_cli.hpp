@@ -2,7 +2,8 @@
 // The command line every sweep-driven claim shares, so that a claim's driver
 // owns only its sweep file and its verdict (README.md, "Sweeps"):
 //
-//   CLAIM list    [--preset P] [--root R]        the points, each recorded / partial / not run
+//   CLAIM list    [--preset P] [--root R] [--pending]  the points, each recorded / partial / not run;
+//                 --pending: those not recorded, a line per task (its point names), for scripts
 //   CLAIM run     [--preset P] [--root R] [--jobs J] [POINT ...]
 //                 runs the points not yet recorded (or those named), J processes at a time,
 //                 then writes summary.csv and prints the verdict
