@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick fig4 fig4-quick one-ball report clean
+.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick gamma-c gamma-c-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -31,6 +31,7 @@ all: build
 	@$(MAKE) --no-print-directory fig1
 	@$(MAKE) --no-print-directory fig4
 	@$(MAKE) --no-print-directory fig2-run
+	@$(MAKE) --no-print-directory gamma-c-run
 	$(BIN)/report --preset paper
 
 fig1: build
@@ -78,6 +79,15 @@ fig2-run: build
 
 fig2-quick: build
 	$(BIN)/fig2 run --preset quick --jobs $(JOBS)
+
+# The onset of f/2 patterns (experiments/gamma_c.cpp): Gamma ramped up and down
+# at three f* (configs/sweeps/gamma_c.toml). gamma-c reprints the verdict from
+# the recorded steps (seconds); gamma-c-run runs the ramps (hours).
+gamma-c: build
+	$(BIN)/gamma_c verdict
+
+gamma-c-run: build
+	$(BIN)/gamma_c run --jobs $(JOBS)
 
 # The transition claims gamma-c, fss, gamma-c2 and fss2 on the one-ball model of
 # the paper's heuristics (experiments/one_ball.cpp): builds only its driver and

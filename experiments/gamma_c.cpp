@@ -1,0 +1,130 @@
+// gamma_c: the onset of f/2 patterns, Gamma_c (Bizon et al. 1998, Transitions:
+// "the marginal trajectory ... Gamma_c = (2 pi)^2/16 ~ 2.47, in accord with
+// experiment"; "the transitions from a flat layer to square patterns are
+// hysteretic"), from ramps of Gamma up and back down at three f*
+// (configs/sweeps/gamma_c.toml), beside the one-ball model's marginal Gamma
+// (model/theory/one_ball.hpp), which costs a millisecond.
+//
+// A step is patterned when its settled class is stripes, squares or hexagons.
+// Going up, Gamma_c is the midpoint between the last unpatterned step and the
+// first patterned one (uncertainty: half the step); coming down, between the
+// last patterned and the first unpatterned. Statements, with the tolerance
+// fixed before the runs:
+//   onset    |Gamma_c(up) - pi^2/4| <= kOnsetTolerance at every f* ramped
+//   hysteresis  Gamma_c(down) < Gamma_c(up) at some f*
+//
+//   gamma_c run [--jobs J] | point NAME... | list | verdict   (model/run/sweep_cli.hpp)
+// Writes data/gamma_c/summary.csv (one row per step), onsets.csv and verdict.csv.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "model/io/atomic_file.hpp"
+#include "model/io/csv_table.hpp"
+#include "model/run/sweep_cli.hpp"
+#include "model/theory/one_ball.hpp"
+
+using namespace granular;
+
+namespace {
+
+constexpr double kPaperGammaC = std::numbers::pi * std::numbers::pi / 4.0;
+constexpr double kOnsetTolerance = 0.3;  // a step and a half of the ramps' 0.2
+
+bool patterned(const std::string& pattern) {
+  return pattern == "stripes" || pattern == "squares" || pattern == "hexagons";
+}
+
+struct Step {
+  double gamma = 0.0;
+  bool patterned = false, settled = false;
+  std::string pattern;
+};
+
+struct Onset {
+  double at = NAN, half_width = NAN;  // NAN: not crossed
+};
+
+// The crossing in one leg: from `from` (unpatterned going up, patterned coming down) to the other.
+Onset crossing(const std::vector<Step>& leg, bool to_patterned) {
+  for (std::size_t k = 1; k < leg.size(); ++k)
+    if (leg[k].patterned == to_patterned && leg[k - 1].patterned != to_patterned)
+      return {0.5 * (leg[k].gamma + leg[k - 1].gamma), 0.5 * std::abs(leg[k].gamma - leg[k - 1].gamma)};
+  return {};
+}
+
+int verdict(const Sweep& sweep) {
+  const CsvTable t = CsvTable::read(sweep.out_dir + "/summary.csv");
+  // The ramps, by their name before "_step", their steps in sweep order.
+  std::map<std::string, std::vector<Step>> ramps;
+  std::map<std::string, double> f_star;
+  std::vector<std::string> order;
+  double core_hours = 0.0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string name = t.cell(r, "point");
+    const std::string ramp = name.substr(0, name.find("_step"));
+    if (!ramps.contains(ramp)) order.push_back(ramp);
+    ramps[ramp].push_back({t.number(r, "gamma"), patterned(t.cell(r, "pattern")), t.cell(r, "settled") == "yes",
+                           t.cell(r, "pattern")});
+    f_star[ramp] = t.number(r, "f_star");
+    core_hours += t.number(r, "core_hours");
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  const theory::MarginalTrajectory model = theory::marginal_gamma_c();
+  const double model_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::printf("Gamma_c: paper pi^2/4 = %.4f; one-ball model %.4f (%.2f ms; t_d = t_g on its period-1 orbit, "
+              "data/one_ball/summary.csv)\n", kPaperGammaC, model.root.gamma, model_ms);
+
+  std::ostringstream onsets, verdicts;
+  onsets << "# onsets of f/2 patterns from the ramps (experiments/gamma_c.cpp); gamma dimensionless; up and down "
+            "legs; half_width is half the step; steps_recorded of the ramp's steps\n"
+         << "ramp,f_star,gamma_c_up,up_half_width,gamma_c_down,down_half_width,steps_recorded,steps\n";
+  verdicts << "# the statements of claim gamma-c and their verdicts; cost in core-hours\n"
+           << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
+  bool all_agree = true, any_hysteresis = false, decided = !order.empty();
+  for (const std::string& ramp : order) {
+    const std::vector<Step>& steps = ramps[ramp];
+    std::size_t top = 0;
+    for (std::size_t k = 0; k < steps.size(); ++k)
+      if (steps[k].gamma > steps[top].gamma) top = k;
+    const std::vector<Step> up(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(top) + 1);
+    const std::vector<Step> down(steps.begin() + static_cast<std::ptrdiff_t>(top), steps.end());
+    const Onset u = crossing(up, true), d = crossing(down, false);
+    std::printf("ramp %s (f* = %.3f): ", ramp.c_str(), f_star[ramp]);
+    for (const Step& s : steps) std::printf("%.1f:%s%s ", s.gamma, s.pattern.c_str(), s.settled ? "" : "?");
+    std::printf("\n  Gamma_c up %.2f +- %.2f, down %.2f +- %.2f\n", u.at, u.half_width, d.at, d.half_width);
+    onsets << ramp << ',' << f_star[ramp] << ',' << number_or_empty(u.at) << ',' << number_or_empty(u.half_width)
+           << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width) << ',' << steps.size() << ','
+           << steps.size() << '\n';
+    if (std::isnan(u.at)) decided = false;
+    else all_agree = all_agree && std::abs(u.at - kPaperGammaC) <= kOnsetTolerance;
+    if (!std::isnan(u.at) && !std::isnan(d.at) && d.at < u.at) any_hysteresis = true;
+    verdicts << "onset going up at f* = " << f_star[ramp] << ',' << kPaperGammaC << ',' << number_or_empty(u.at) << ','
+             << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ','
+             << (std::isnan(u.at) ? "not yet decided"
+                                  : std::abs(u.at - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs")
+             << ',' << core_hours << '\n';
+  }
+  const std::string onset = decided ? (all_agree ? "agrees" : "differs") : "not yet decided";
+  std::printf("onset: %s (tolerance %.2f about %.3f); hysteresis: %s\n", onset.c_str(), kOnsetTolerance,
+              kPaperGammaC, any_hysteresis ? "seen" : "not seen");
+  verdicts << "one-ball model's marginal Gamma," << kPaperGammaC << ',' << model.root.gamma << ",," << kOnsetTolerance
+           << ',' << (std::abs(model.root.gamma - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs") << ','
+           << model_ms / 3.6e6 << '\n';
+  verdicts << "onset hysteretic,yes," << (any_hysteresis ? "yes" : "no") << ",,,"
+           << (decided ? (any_hysteresis ? "agrees" : "differs") : "not yet decided") << ',' << core_hours << '\n';
+  write_text_atomically(sweep.out_dir + "/onsets.csv", onsets.str());
+  write_text_atomically(sweep.out_dir + "/verdict.csv", verdicts.str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return sweep_main(argc, argv, {"gamma_c", "gamma_c: the onset of f/2 patterns, ramped up and down (Bizon et al. 1998)",
+                                 "configs/sweeps/gamma_c.toml", verdict});
+}
