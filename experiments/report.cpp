@@ -211,6 +211,83 @@ void embedded(std::ostream& md, const std::string& title, const std::string& pat
   md << what << " `" << path << "`:\n\n```\n" << file_text(path) << "```\n\n";
 }
 
+// A claim's verdict.csv (statement, paper, ours, uncertainty, tolerance,
+// verdict, ..., cost_core_hours) as a table, with the make target that rewrites it.
+void verdicts(std::ostream& md, const std::string& title, const std::string& dir, const std::string& what) {
+  md << "## " << title << "\n\n" << what << "\n\n";
+  const std::string path = dir + "/verdict.csv";
+  if (!std::filesystem::exists(path)) {
+    md << "Not run yet (`" << path << "` is missing).\n\n";
+    return;
+  }
+  const CsvTable t = CsvTable::read(path);
+  const std::string summary = dir + "/summary.csv";
+  const std::size_t rows = std::filesystem::exists(summary) ? CsvTable::read(summary).rows() : 0;
+  md << "From `" << path << "` (" << rows << " recorded points in `" << summary << "`):\n\n"
+     << "| statement | paper | ours | uncertainty | tolerance | verdict | cost (core-hours) |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    md << "| " << t.cell(r, "statement") << " | " << t.cell(r, "paper") << " | " << t.cell(r, "ours") << " | "
+       << t.cell(r, "uncertainty") << " | " << t.cell(r, "tolerance") << " | **" << t.cell(r, "verdict") << "** | "
+       << number_or_dash(t, r, "cost_core_hours", 3) << " |\n";
+  md << "\n";
+}
+
+// The one-ball model's transition claims (data/one_ball/summary.csv, make one-ball).
+void one_ball(std::ostream& md) {
+  md << "## The transitions on the one-ball model\n\n";
+  const std::string path = "data/one_ball/summary.csv";
+  if (!std::filesystem::exists(path)) {
+    md << "Not run yet (`" << path << "` is missing).\n\n";
+    return;
+  }
+  const CsvTable t = CsvTable::read(path);
+  md << "A completely inelastic ball on the plate (`model/theory/one_ball.hpp`; `make one-ball`), from `" << path
+     << "`; the rows marked decides give the claim's verdict, the others stand beside them:\n\n"
+     << "| claim | quantity | paper | model | difference | tolerance | verdict | decides | cost (ms) |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    md << "| " << t.cell(r, "claim") << " | " << t.cell(r, "quantity") << " | " << number_or_dash(t, r, "paper_value", 4)
+       << " | " << number_or_dash(t, r, "model_value", 4) << " | " << number_or_dash(t, r, "difference", 4) << " | "
+       << number_or_dash(t, r, "tolerance", 3) << " | **" << t.cell(r, "verdict") << "** | " << t.cell(r, "decides")
+       << " | " << number_or_dash(t, r, "wall_ms", 3) << " |\n";
+  md << "\n";
+}
+
+// The paper's scaling tried as a cheap stand-in: Figure 1's drives at half the
+// depth in a quarter of the box (data/shallow/fig1), beside the paper-scale panels.
+void shallow(std::ostream& md) {
+  md << "## The paper's scaling at half the depth\n\n";
+  const std::string path = "data/shallow/fig1/summary.csv", full = "data/fig1/summary.csv";
+  if (!std::filesystem::exists(path) || !std::filesystem::exists(full)) {
+    md << "Not run yet (`" << path << "` or `" << full << "` is missing).\n\n";
+    return;
+  }
+  const CsvTable s = CsvTable::read(path), f = CsvTable::read(full);
+  md << "Figure 1's (Gamma, f*) at N = 2.71 in L = 50 D (7505 spheres; `fig1 run PANEL --preset shallow`), from `"
+     << path << "`, beside the paper-scale panels of `" << full << "`. The class is kept where the two agree:\n\n"
+     << "| panel | shallow: class | λ* | cycles | s/cycle | paper scale: class | λ* | s/cycle | class kept |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t r = 0; r < s.rows(); ++r) {
+    std::size_t k = f.rows();
+    for (std::size_t q = 0; q < f.rows(); ++q)
+      if (f.cell(q, "panel") == s.cell(r, "panel")) k = q;
+    const std::string cls = s.cell(r, "pattern") + (s.cell(r, "settled") == "yes" ? "" : " (not settled)");
+    md << "| " << s.cell(r, "panel") << " | " << cls << " | " << number_or_dash(s, r, "lambda_star", 2) << " | "
+       << s.cell(r, "cycles") << " | " << number_or_dash(s, r, "wall_s_per_cycle", 2) << " | ";
+    if (k == f.rows()) {
+      md << "— | — | — | — |\n";
+      continue;
+    }
+    const bool kept = s.cell(r, "settled") == "yes" && f.cell(k, "settled") == "yes" &&
+                      s.cell(r, "pattern") == f.cell(k, "pattern");
+    md << f.cell(k, "pattern") << (f.cell(k, "settled") == "yes" ? "" : " (not settled)") << " | "
+       << number_or_dash(f, k, "lambda_star", 2) << " | " << number_or_dash(f, k, "wall_s_per_cycle", 1) << " | "
+       << (kept ? "yes" : "no") << " |\n";
+  }
+  md << "\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -231,6 +308,17 @@ int main(int argc, char** argv) {
     figure1(md, paper ? "data/fig1" : "data/quick/fig1", figures + "fig1.png");
     figure4(md, paper ? "data/fig4" : "data/quick/fig4", paper ? "data/fig1" : "data/quick/fig1", figures + "fig4.png");
     if (paper) {
+      verdicts(md, "Figure 2: the wavelength against f* at two depths", "data/fig2",
+               "λ* = λ/H at Γ = 3 for N = 2.71 and 5.42 in L = 100 D (`configs/sweeps/fig2.toml`; `make fig2` redraws "
+               "it from the recorded points, `make fig2-run` runs those not yet recorded). The statements and their "
+               "tolerances, fixed before the runs, are in `experiments/fig2.cpp`.");
+      md << "![Figure 2](" << figures << "fig2.png)\n\n";
+      one_ball(md);
+      verdicts(md, "The onset of f/2 patterns, Γc", "data/gamma_c",
+               "Γ ramped up from a flat layer and back down at f* = 0.3, 0.44 and 0.6, each step from the final "
+               "state of the last (`configs/sweeps/gamma_c.toml`; `make gamma-c`, `make gamma-c-run`), beside the "
+               "one-ball model's marginal Γ.");
+      shallow(md);
       embedded(md, "Regularisations", "data/regularisation/summary.txt",
                "Scene (b)'s drive at reduced scale under each rebound floor and TC setting, beside a second seed "
                "(`scripts/regularisation-study`),");
