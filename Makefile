@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick gamma-c gamma-c-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -79,6 +79,11 @@ fig2-run: build
 
 fig2-quick: build
 	$(BIN)/fig2 run --preset quick --jobs $(JOBS)
+
+# What a wavelength costs against its error, from the committed per-cycle
+# states of the Figure 1 panels (experiments/cost_error.cpp; seconds).
+cost-error: build
+	$(BIN)/cost_error
 
 # The onset of f/2 patterns (experiments/gamma_c.cpp): Gamma ramped up and down
 # at three f* (configs/sweeps/gamma_c.toml). gamma-c reprints the verdict from

@@ -9,8 +9,14 @@
 //             both depths has its break within kKinkWindow of 0.5 and slopes that
 //             differ by more than kSlopeSigmas standard errors.
 // Points with lambda > L/2 are flagged and left out of both (the paper: the
-// wavelength differs with the box only there); flat or disordered points, and
-// points not settled, are left out and counted.
+// wavelength differs with the box only there); flat points are left out and
+// counted. The wavelength settles long before the class does: in the
+// paper-scale Figure 1 panels lambda* is within 5 % of its settled value from
+// cycle 40 to 70 while the class takes 270 to 640 cycles (data/cost_error/
+// converged.csv, `make cost-error`). So a point counts once it is recorded
+// (settled, or run to its cap) with at least kMinCycles cycles, whatever its
+// class; curve.csv names the class of each point, and the verdict counts the
+// disordered ones.
 //
 //   fig2 run [--jobs J] | point NAME | list | verdict   (model/run/sweep_cli.hpp)
 //
@@ -36,6 +42,7 @@ constexpr double kCollapseTolerance = 0.15;  // relative RMS difference of lambd
 constexpr double kPaperKink = 0.5;
 constexpr double kKinkWindow = 0.1;   // "near f* ~ 0.5": the break within [0.4, 0.6]
 constexpr double kSlopeSigmas = 2.0;  // the slopes differ by more than this many standard errors
+constexpr double kMinCycles = 100;    // twice the cycles lambda* needed in data/cost_error/converged.csv
 
 struct CurvePoint {
   double f_star = 0.0, lambda_star = 0.0, sigma = 0.0;
@@ -49,19 +56,21 @@ int verdict(const Sweep& sweep) {
     std::vector<double> values, window_spreads;
   };
   std::map<double, std::map<double, Acc>> by_depth;
-  int not_settled = 0, unpatterned = 0, too_long = 0;
+  int not_settled = 0, unpatterned = 0, too_long = 0, disordered = 0;
   double core_hours = 0.0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
     core_hours += t.number(r, "core_hours");
-    if (t.cell(r, "settled") != "yes") {
+    const bool recorded = t.cell(r, "settled") == "yes" || t.number(r, "cycles") >= t.number(r, "cap");
+    if (!recorded || t.number(r, "cycles") < kMinCycles) {
       ++not_settled;
       continue;
     }
     const std::string pattern = t.cell(r, "pattern");
-    if (pattern == "flat" || pattern == "disordered") {
+    if (pattern == "flat") {
       ++unpatterned;
       continue;
     }
+    disordered += pattern == "disordered";
     if (t.number(r, "lambda_over_box") > 0.5) {
       ++too_long;
       continue;
@@ -96,17 +105,17 @@ int verdict(const Sweep& sweep) {
     }
   }
   std::ostringstream curve;
-  curve << "# Figure 2: lambda* = lambda/H (dimensionless) against f* at Gamma = 3, settled patterned points with "
-           "lambda <= L/2; sigma combines the window's spread and the seeds'\n"
+  curve << "# Figure 2: lambda* = lambda/H (dimensionless) against f* at Gamma = 3, recorded points that are not "
+           "flat, with lambda <= L/2; sigma combines the window's spread and the seeds'\n"
         << "depth,f_star,lambda_star,sigma,seeds\n";
   for (const auto& [depth, points] : curves)
     for (const CurvePoint& c : points)
       curve << depth << ',' << c.f_star << ',' << c.lambda_star << ',' << c.sigma << ',' << c.seeds << '\n';
   write_text_atomically(sweep.out_dir + "/curve.csv", curve.str());
 
-  std::printf("Figure 2 (%s): %zu rows; left out: %d not settled, %d flat or disordered, %d with lambda > L/2; "
-              "%.2f core-hours in all\n",
-              sweep.preset.c_str(), t.rows(), not_settled, unpatterned, too_long, core_hours);
+  std::printf("Figure 2 (%s): %zu rows; left out: %d not recorded or under %.0f cycles, %d flat, %d with lambda > "
+              "L/2; %d of those used are disordered; %.2f core-hours in all\n",
+              sweep.preset.c_str(), t.rows(), not_settled, kMinCycles, unpatterned, too_long, disordered, core_hours);
   std::ostringstream verdicts;
   verdicts << "# the statements of Figure 2 and their verdicts (experiments/fig2.cpp); cost in core-hours\n"
            << "statement,paper,ours,uncertainty,tolerance,verdict,points,cost_core_hours\n";
