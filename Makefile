@@ -23,6 +23,17 @@ test: build
 test-slow: build
 	cd $(BUILD) && ctest -L slow --output-on-failure --timeout 7200
 
+# Sweeps as Slurm job arrays against a real Slurm (docs/cluster.md): installs
+# Slurm and MUNGE (scripts/slurm-install; make deps leaves them out), builds
+# fig2 and runs tests/slurm/run-slurm-test, which starts a one-node Slurm of
+# its own (as root) and runs fig2's quick preset through it (about a minute).
+.PHONY: test-slurm
+test-slurm: deps
+	@scripts/slurm-install
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
+	@cmake --build $(BUILD) -j $(JOBS) --target fig2
+	BUILD=$(BUILD) tests/slurm/run-slurm-test
+
 # Figure 1: each panel runs until settled (experiments/fig1.cpp), JOBS at a
 # time, then the table and the figure.
 PANELS := a b c e f g h
