@@ -359,6 +359,7 @@ std::vector<std::string> write_sweep_summary(const Sweep& sweep) {
                      "lambda_over_box, q2, q4, q6 dimensionless; contrast in D; wall_s, wall_s_per_cycle in s; "
                      "core_hours in h; lambda_spread is the standard deviation of the per-cycle wavelength over "
                      "the last settle window\n";
+  if (header.empty()) header = {"point"};  // none recorded yet: a table with no rows
   for (std::size_t k = 0; k < header.size(); ++k) text += (k ? "," : "") + header[k];
   text += "\n" + body;
   std::filesystem::create_directories(sweep.out_dir);
