@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -43,6 +43,7 @@ all: build
 	@$(MAKE) --no-print-directory fig4
 	@$(MAKE) --no-print-directory fig2-run
 	@$(MAKE) --no-print-directory gamma-c-run
+	@$(MAKE) --no-print-directory panel-f-run
 	$(BIN)/report --preset paper
 
 fig1: build
@@ -104,6 +105,15 @@ gamma-c: build
 
 gamma-c-run: build
 	$(BIN)/gamma_c run --jobs $(JOBS)
+
+# Figure 1 panel (f) reached by ramps of Gamma from above and from below
+# (experiments/panel_f.cpp, configs/sweeps/panel_f.toml): the verdict from the
+# recorded steps (seconds), and the ramps (hours at paper scale).
+panel-f: build
+	$(BIN)/panel_f verdict
+
+panel-f-run: build
+	$(BIN)/panel_f run --jobs $(JOBS)
 
 # The transition claims gamma-c, fss, gamma-c2 and fss2 on the one-ball model of
 # the paper's heuristics (experiments/one_ball.cpp): builds only its driver and

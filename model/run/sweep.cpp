@@ -218,6 +218,8 @@ Sweep load_sweep(const std::string& path, const std::string& preset, const std::
     split_key(key, where);
     if (std::find(s.varied_keys.begin(), s.varied_keys.end(), key) == s.varied_keys.end() && !kStandardKeys.contains(key))
       s.varied_keys.push_back(key);
+    const std::string label = lists["name"].value_or(std::string{});  // tells two ramps of one point apart
+    lists.erase("name");
     lists.erase("ramp");
     const toml::array steps = *values;
     lists.erase("values");
@@ -227,7 +229,7 @@ Sweep load_sweep(const std::string& path, const std::string& preset, const std::
         s.varied_keys.push_back(k);
     for (auto combination : product(g)) {
       for (const std::int64_t seed : g.seeds) {
-        std::string stem;
+        std::string stem = label.empty() ? "" : label + "_";
         for (const auto& [k, value] : combination) stem += leaf(k) + value_text(*value) + "_";
         stem += "seed" + std::to_string(seed);
         std::string previous;

@@ -22,6 +22,7 @@
 //   ramp = "drive.gamma"               # continuing from the final state of the step before
 //   values = [2.0, 2.4, 2.8, 2.4, 2.0] # (continuation.hpp), as an experiment ramps its drive
 //   seeds = [1]                        # (a preset may replace them too: [[preset.quick.ramps]])
+//   name = "down"                      # optional: prefixes its steps' names ("down_seed1_step00_...")
 //
 // Points are named by their varied values in the order the file gives them:
 // "f_star0.2_depth2.71_seed1" (the key's last part, then the value, keys in
