@@ -23,6 +23,8 @@ foreach(src IN LISTS test_sources slow_sources)
 endforeach()
 
 # The claim drivers that tests run end to end through their command line.
-target_compile_definitions(test_sweep PRIVATE GRANULAR_FIG2_BINARY="$<TARGET_FILE:fig2>")
-add_dependencies(test_sweep fig2)
+target_compile_definitions(test_sweep PRIVATE GRANULAR_FIG2_BINARY="$<TARGET_FILE:fig2>"
+                           GRANULAR_GAMMA_C_BINARY="$<TARGET_FILE:gamma_c>"
+                           GRANULAR_PANEL_F_BINARY="$<TARGET_FILE:panel_f>")
+add_dependencies(test_sweep fig2 gamma_c panel_f)
 

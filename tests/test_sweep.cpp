@@ -195,6 +195,26 @@ TEST(Sweep, Fig2QuickPresetRunsEndToEndAndSkipsRecordedPoints) {
   EXPECT_NE(granular::testing::read_text(out.str("log")).find("0 of 4 points to run"), std::string::npos);
 }
 
+// The ramp-driven claims' quick presets, end to end: every step runs, each ramp
+// in one task, and the verdict file is written.
+void expect_quick_claim_runs(const std::string& binary, const std::string& claim, std::size_t steps) {
+  TempFolder out;
+  const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + binary + " run --preset quick --root " +
+                          out.str() + " > " + out.str("log") + " 2>&1";
+  ASSERT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
+  const CsvTable t = CsvTable::read(out.str("quick/" + claim + "/summary.csv"));
+  EXPECT_EQ(t.rows(), steps);
+  EXPECT_TRUE(std::filesystem::exists(out.str("quick/" + claim + "/verdict.csv")));
+}
+
+TEST(Sweep, GammaCQuickPresetRunsItsRampEndToEnd) {
+  expect_quick_claim_runs(GRANULAR_GAMMA_C_BINARY, "gamma_c", 3);
+}
+
+TEST(Sweep, PanelFQuickPresetRunsBothNamedRampsEndToEnd) {
+  expect_quick_claim_runs(GRANULAR_PANEL_F_BINARY, "panel_f", 7);
+}
+
 TEST(BrokenLineFit, FindsAKnownBreakInExactData) {
   // log lambda* against log f*: slope -0.4 below f* = 0.5 and -1.1 above.
   std::vector<double> x, y, s;
