@@ -181,15 +181,18 @@ Sweep load_sweep(const std::string& path, const std::string& preset, const std::
   if (!ramps) ramps = file["ramps"].as_array();
   if ((!groups || groups->empty()) && (!ramps || ramps->empty()))
     throw std::runtime_error(path + ": no [[points]] and no [[ramps]]");
+  // Columns of their own for the varied keys that the standard columns do not show.
+  const auto note_varied = [&s](const std::string& key) {
+    if (!kStandardKeys.contains(key) && std::find(s.varied_keys.begin(), s.varied_keys.end(), key) == s.varied_keys.end())
+      s.varied_keys.push_back(key);
+  };
   std::set<std::string> names;
   for (std::size_t gi = 0; groups && gi < groups->size(); ++gi) {
     const std::string where = path + ": points group " + std::to_string(gi + 1);
     const toml::table* gt = (*groups)[gi].as_table();
     if (!gt) throw std::runtime_error(where + " is not a table");
     const Group g = read_group(*gt, where);
-    for (const auto& [key, _] : g.lists)
-      if (!kStandardKeys.contains(key) && std::find(s.varied_keys.begin(), s.varied_keys.end(), key) == s.varied_keys.end())
-        s.varied_keys.push_back(key);
+    for (const auto& [key, _] : g.lists) note_varied(key);
     // The cartesian product, the last key varying fastest, then the seeds.
     for (const auto& combination : product(g)) {
       for (const std::int64_t seed : g.seeds) {
@@ -216,17 +219,14 @@ Sweep load_sweep(const std::string& path, const std::string& preset, const std::
     if (key.empty() || !values || values->empty())
       throw std::runtime_error(where + ": needs ramp (a scene key) and values (a list)");
     split_key(key, where);
-    if (std::find(s.varied_keys.begin(), s.varied_keys.end(), key) == s.varied_keys.end() && !kStandardKeys.contains(key))
-      s.varied_keys.push_back(key);
+    note_varied(key);
     const std::string label = lists["name"].value_or(std::string{});  // tells two ramps of one point apart
     lists.erase("name");
     lists.erase("ramp");
     const toml::array steps = *values;
     lists.erase("values");
     const Group g = read_group(lists, where);
-    for (const auto& [k, _] : g.lists)
-      if (!kStandardKeys.contains(k) && std::find(s.varied_keys.begin(), s.varied_keys.end(), k) == s.varied_keys.end())
-        s.varied_keys.push_back(k);
+    for (const auto& [k, _] : g.lists) note_varied(k);
     for (auto combination : product(g)) {
       for (const std::int64_t seed : g.seeds) {
         std::string stem = label.empty() ? "" : label + "_";
