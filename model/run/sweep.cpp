@@ -1,5 +1,6 @@
 #include "model/run/sweep.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
