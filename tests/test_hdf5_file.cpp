@@ -380,6 +380,56 @@ TEST_F(H5FileTest, AtomicWriteReplacesContentAndLeavesNoTemporary) {
     EXPECT_EQ(file_names_in(scratch.path()).size(), 2u);
 }
 
+TEST_F(H5FileTest, DatasetsListsEveryDatasetInNameOrderAndTheUnitOptionLabelsIt) {
+    const std::string path = scratch.str("list.h5");
+    {
+        H5File file = H5File::create(path);
+        file.write_dataset<double>("b/x", {1.0, 2.0}, {2}, {.unit = "D"});
+        file.write_dataset<std::int32_t>("a", {3}, {1});
+        file.create_group("empty");
+        file.write_dataset<float>("b/c/y", {1.0f}, {1}, {.compress = true, .unit = "sqrt(D/g)"});
+    }
+    const H5File file = H5File::open_read(path);
+    EXPECT_EQ(file.datasets(), (std::vector<std::string>{"/a", "/b/c/y", "/b/x"}));
+    EXPECT_EQ(file.read_attribute<std::string>("/b/x", "unit"), "D");
+    EXPECT_EQ(file.read_attribute<std::string>("/b/c/y", "unit"), "sqrt(D/g)");
+    EXPECT_FALSE(file.has_attribute("/a", "unit"));
+}
+
+// Writes the same content in two orders and storages, optionally with one value changed.
+void write_content(const std::string& path, bool reversed, bool compressed, double last) {
+    H5File file = H5File::create(path);
+    const auto first = [&] {
+        file.write_dataset<double>("g/values", {0.5, 1.5, last}, {3}, {.compress = compressed, .unit = "D"});
+    };
+    const auto second = [&] {
+        file.write_dataset<std::uint64_t>("counts", {7, 8}, {2});
+        file.set_attribute("/", "name", std::string_view("scene text"));
+        file.set_attribute("/", "time", 2.5);
+    };
+    if (reversed) {
+        second();
+        first();
+    } else {
+        first();
+        second();
+    }
+    file.set_attribute("/", "digest", std::uint64_t{12345});  // skipped below
+}
+
+TEST_F(H5FileTest, ContentDigestIgnoresStorageOrderAndSkippedAttributesButSeesEveryBit) {
+    const std::string skip = "digest";
+    const auto digest = [&](const std::string& name, bool reversed, bool compressed, double last) {
+        const std::string path = scratch.str(name);
+        write_content(path, reversed, compressed, last);
+        return H5File::open_read(path).content_digest(std::span(&skip, 1));
+    };
+    const std::uint64_t plain = digest("plain.h5", false, false, 2.5);
+    EXPECT_EQ(digest("reversed.h5", true, true, 2.5), plain);
+    EXPECT_NE(digest("changed.h5", false, false, std::nextafter(2.5, 3.0)), plain);  // the lowest bit
+    EXPECT_NE(H5File::open_read(scratch.str("plain.h5")).content_digest(), plain);  // the digest attribute counts unless skipped
+}
+
 TEST_F(H5FileTest, AtomicWriteFailsWhenWriterCreatesNothing) {
     const fs::path target = scratch.str("nothing.h5");
     const std::string message = message_of_failure([&] { write_atomically(target, [](const fs::path&) {}); });

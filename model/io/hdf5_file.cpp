@@ -3,7 +3,9 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <bit>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -325,6 +327,7 @@ void H5File::write_dataset(const std::string& dataset_path, std::span<const T> v
     if (count > 0)
         checked(H5Dwrite(dataset.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), where,
                 "cannot write dataset");
+    if (!options.unit.empty()) set_attribute(dataset_path, "unit", options.unit);
 }
 
 template <H5Element T>
@@ -436,6 +439,174 @@ T H5File::read_attribute(const std::string& object_path, const std::string& name
         checked(H5Aread(attribute.get(), native_type<T>(), &value), where, what + ": cannot read");
         return value;
     }
+}
+
+namespace {
+
+// Every link below the root, as absolute paths in name order (depth first).
+std::vector<std::string> linked_paths(std::int64_t file_id, const Where& where) {
+    std::vector<std::string> paths;
+    checked(H5Lvisit(
+                file_id, H5_INDEX_NAME, H5_ITER_INC,
+                [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+                    static_cast<std::vector<std::string>*>(out)->push_back(std::string("/") + name);
+                    return 0;
+                },
+                &paths),
+            where, "cannot walk the file's links");
+    return paths;
+}
+
+// 64-bit FNV-1a (Fowler, Noll, Vo): not cryptographic, but any single changed
+// bit changes the digest, which is what a damaged file needs.
+class Fnv1a {
+public:
+    void bytes(const void* data, std::size_t size) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < size; ++i) hash_ = (hash_ ^ p[i]) * 1099511628211ull;
+    }
+    void number(std::uint64_t v) {
+        unsigned char b[8];
+        for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>(v >> (8 * k));
+        bytes(b, 8);
+    }
+    void text(std::string_view t) {
+        number(t.size());
+        bytes(t.data(), t.size());
+    }
+    // Elements of `width` bytes in native order, hashed little-endian.
+    void elements(const std::vector<unsigned char>& data, std::size_t width) {
+        if constexpr (std::endian::native == std::endian::little) {
+            bytes(data.data(), data.size());
+        } else {
+            std::vector<unsigned char> swapped(data);
+            for (std::size_t at = 0; at + width <= swapped.size(); at += width)
+                std::reverse(swapped.begin() + static_cast<std::ptrdiff_t>(at),
+                             swapped.begin() + static_cast<std::ptrdiff_t>(at + width));
+            bytes(swapped.data(), swapped.size());
+        }
+    }
+    std::uint64_t value() const { return hash_; }
+
+private:
+    std::uint64_t hash_ = 14695981039346656037ull;
+};
+
+// The kind of a stored numeric type (class, width, signedness); false, with
+// nothing hashed, for strings and other classes.
+bool hash_numeric_kind(Fnv1a& h, hid_t stored) {
+    const H5T_class_t type_class = H5Tget_class(stored);
+    if (type_class != H5T_INTEGER && type_class != H5T_FLOAT) return false;
+    h.number(static_cast<std::uint64_t>(type_class));
+    h.number(H5Tget_size(stored));
+    if (type_class == H5T_INTEGER) h.number(H5Tget_sign(stored) == H5T_SGN_NONE ? 0 : 1);
+    return true;
+}
+
+void hash_attributes(Fnv1a& h, hid_t object, const Where& where, std::span<const std::string> skip) {
+    // The names first, and the values outside HDF5's callback, through which
+    // no exception may pass.
+    std::vector<std::string> names;
+    hsize_t index = 0;
+    checked(H5Aiterate2(
+                object, H5_INDEX_NAME, H5_ITER_INC, &index,
+                [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+                    static_cast<std::vector<std::string>*>(out)->push_back(name);
+                    return 0;
+                },
+                &names),
+            where, "cannot walk the attributes");
+    for (const std::string& name : names) {
+        if (std::find(skip.begin(), skip.end(), name) != skip.end()) continue;
+        const std::string what = "attribute '" + name + "'";
+        AttributeHandle attribute(checked(H5Aopen(object, name.c_str(), H5P_DEFAULT), where, what + ": cannot open"));
+        TypeHandle stored(checked(H5Aget_type(attribute.get()), where, what + ": cannot read type"));
+        DataspaceHandle space(checked(H5Aget_space(attribute.get()), where, what + ": cannot read dataspace"));
+        if (H5Sget_simple_extent_npoints(space.get()) != 1) fail(where, what + ": not a single value");
+        h.text(name);
+        if (H5Tget_class(stored.get()) == H5T_STRING) {
+            h.number(static_cast<std::uint64_t>(H5T_STRING));
+            h.text(read_string_attribute(attribute.get(), stored.get(), where, what));
+            continue;
+        }
+        if (!hash_numeric_kind(h, stored.get()))
+            fail(where, what + ": the digest cannot hash a value of " + describe_type(stored.get()));
+        TypeHandle memory(checked(H5Tget_native_type(stored.get(), H5T_DIR_ASCEND), where, what + ": cannot map type"));
+        const std::size_t width = H5Tget_size(memory.get());
+        std::vector<unsigned char> value(width);
+        checked(H5Aread(attribute.get(), memory.get(), value.data()), where, what + ": cannot read");
+        h.elements(value, width);
+    }
+}
+
+void hash_dataset(Fnv1a& h, hid_t dataset, const Where& where) {
+    TypeHandle stored(checked(H5Dget_type(dataset), where, "cannot read element type"));
+    DataspaceHandle space(checked(H5Dget_space(dataset), where, "cannot read dataspace"));
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    if (rank < 0) fail_hdf5(where, "cannot read rank");
+    std::vector<hsize_t> extents(static_cast<std::size_t>(rank));
+    if (rank > 0) checked(H5Sget_simple_extent_dims(space.get(), extents.data(), nullptr), where, "cannot read shape");
+    const hssize_t points = H5Sget_simple_extent_npoints(space.get());
+    if (points < 0) fail_hdf5(where, "cannot count the elements");
+    h.number(static_cast<std::uint64_t>(rank));
+    for (const hsize_t e : extents) h.number(e);
+
+    const H5T_class_t type_class = H5Tget_class(stored.get());
+    hid_t memory_type = -1;
+    std::optional<TypeHandle> native;
+    if (hash_numeric_kind(h, stored.get())) {
+        native.emplace(checked(H5Tget_native_type(stored.get(), H5T_DIR_ASCEND), where, "cannot map element type"));
+        memory_type = native->get();
+    } else if (type_class == H5T_STRING && H5Tis_variable_str(stored.get()) == 0) {
+        h.number(static_cast<std::uint64_t>(H5T_STRING));
+        h.number(H5Tget_size(stored.get()));
+        memory_type = stored.get();  // fixed-length text: its bytes as stored
+    } else {
+        fail(where, "the digest cannot hash a dataset of " + describe_type(stored.get()));
+    }
+    const std::size_t width = H5Tget_size(memory_type);
+    std::vector<unsigned char> values(static_cast<std::size_t>(points) * width);
+    if (!values.empty())
+        checked(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), where,
+                "cannot read dataset");
+    h.elements(values, type_class == H5T_STRING ? 1 : width);
+}
+
+}  // namespace
+
+std::vector<std::string> H5File::datasets() const {
+    const std::string root = "/";
+    const Where where{path_, root};
+    if (file_id_ < 0) fail(where, "file is closed");
+    std::vector<std::string> found;
+    for (const std::string& path : linked_paths(file_id_, where)) {
+        const Where at{path_, path};
+        ObjectHandle object(checked(H5Oopen(file_id_, path.c_str(), H5P_DEFAULT), at, "cannot open object"));
+        if (H5Iget_type(object.get()) == H5I_DATASET) found.push_back(path);
+    }
+    return found;
+}
+
+std::uint64_t H5File::content_digest(std::span<const std::string> skip_root_attributes) const {
+    const std::string root = "/";
+    const Where where{path_, root};
+    if (file_id_ < 0) fail(where, "file is closed");
+    Fnv1a h;
+    {
+        ObjectHandle object(checked(H5Oopen(file_id_, "/", H5P_DEFAULT), where, "cannot open the root group"));
+        h.text("group /");
+        hash_attributes(h, object.get(), where, skip_root_attributes);
+    }
+    for (const std::string& path : linked_paths(file_id_, where)) {
+        const Where at{path_, path};
+        ObjectHandle object(checked(H5Oopen(file_id_, path.c_str(), H5P_DEFAULT), at, "cannot open object"));
+        const H5I_type_t type = H5Iget_type(object.get());
+        if (type != H5I_GROUP && type != H5I_DATASET) fail(at, "the digest cannot hash an object of this kind");
+        h.text((type == H5I_GROUP ? "group " : "dataset ") + path);
+        hash_attributes(h, object.get(), at, {});
+        if (type == H5I_DATASET) hash_dataset(h, object.get(), at);
+    }
+    return h.value();
 }
 
 #define GRANULAR_H5_INSTANTIATE_DATASET(T)                                                                 \

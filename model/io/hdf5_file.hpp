@@ -9,7 +9,8 @@
 //   a checkpoint is written once, completely, then only read.
 // - Datasets are dense arrays of one of the H5Element types, stored in the
 //   file with exactly that element type and shape, optionally chunked and
-//   compressed. Readers never need to know how a dataset was stored.
+//   compressed. Readers never need to know how a dataset was stored. A dataset
+//   may carry its unit as the string attribute "unit" (units.hpp's spellings).
 // - Reading checks the stored element type (class, width, signedness) against
 //   the requested one and refuses to convert, so a double is never silently
 //   read as an integer or vice versa, and doubles round-trip bit for bit.
@@ -60,6 +61,8 @@ struct DatasetOptions {
     // arrays cannot be chunked and are always stored contiguously.
     bool compress = false;
     int deflate_level = 4;  // 0 (fastest) .. 9 (smallest)
+    // If not empty, stored as the dataset's string attribute "unit".
+    std::string_view unit = {};
 };
 
 class H5File {
@@ -80,6 +83,19 @@ public:
     // Creates the group and any missing parents; an existing group is fine.
     void create_group(const std::string& group_path);
     bool has(const std::string& object_path) const;
+    // Every dataset in the file, as absolute paths ("/a/b"), in name order.
+    std::vector<std::string> datasets() const;
+
+    // A 64-bit FNV-1a digest of the file's contents: every group and dataset
+    // (its path, element kind, shape and values) and every attribute (its
+    // object, name, kind and value), walked in name order, except the root
+    // attributes named in skip_root_attributes (where a digest is kept).
+    // Values are hashed as numbers in little-endian byte order, so the digest
+    // depends neither on how datasets are stored (chunks, compression, byte
+    // order) nor on the order they were written in; any changed bit of a
+    // value changes it. Throws for content it cannot hash (variable-length
+    // data, compound types).
+    std::uint64_t content_digest(std::span<const std::string> skip_root_attributes = {}) const;
 
     // Missing parent groups are created. values.size() must equal the product
     // of shape; an existing object at dataset_path is an error, not replaced.
