@@ -23,6 +23,7 @@ ContactOutcome resolve_contact(ContactBody& one, ContactBody& two, const Vec3& n
   const double natural = un < 0.0 ? -out.restitution * un : un;
   const double rebound = std::max(natural, law.min_rebound_speed);
   out.floored = rebound > natural;
+  if (out.floored) out.floor_energy = 0.5 * (rebound * rebound - natural * natural) / inv_m12;
   const double jn = (rebound - un) / inv_m12;  // >= 0
 
   // 1 + beta = min(1 + beta0, mu |J_n| / (m_t |u_t|)), formed directly: going

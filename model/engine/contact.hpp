@@ -53,6 +53,14 @@ struct ContactOutcome {
   double restitution = 1.0;     // the e that was used
   bool sticking = false;        // beta = beta0 branch
   bool floored = false;         // the rebound floor lifted the rebound speed
+  // What the floor added to the kinetic energy of the normal relative motion,
+  // 1/2 m12 (s^2 - s_natural^2) with s the floored rebound speed and s_natural
+  // the law's (m g D); 0 when not floored. For a pair or a wall it is the
+  // kinetic energy after the contact less that after the law's own rebound
+  // (the normal parts: a floored sliding contact's tangential impulse is
+  // larger too); at the moving plate the lab frame adds the plate's work on
+  // the extra impulse, m (s - s_natural) v_plate.
+  double floor_energy = 0.0;
 };
 
 // Applies the contact to both bodies in place. `elastic` makes it dissipate

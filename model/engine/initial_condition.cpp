@@ -24,10 +24,9 @@ Particles make_initial_layer(const Scene& scene) {
   const std::int64_t columns = scene.lattice_columns();
   if (columns < 1)
     throw SceneError("scene key 'layer.box' is too small for one lattice column of the initial layer");
-  const std::int64_t layers = (scene.particles + columns * columns - 1) / (columns * columns);
-  if (scene.lid_height && scene.drive().amplitude + layers * a > *scene.lid_height)
+  if (scene.lid_height && scene.lattice_top() > *scene.lid_height)
     throw SceneError("scene key 'container.lid_height' is below the top of the initial lattice (" +
-                     std::to_string(scene.drive().amplitude + layers * a) + " D)");
+                     std::to_string(scene.lattice_top()) + " D)");
   const double w = scene.box / static_cast<double>(columns);
   const double jitter_xy = 0.5 * (w - d_max);
   const double jitter_z = 0.5 * (a - d_max);

@@ -27,11 +27,22 @@ std::int64_t Scene::lattice_columns() const {
   return static_cast<std::int64_t>(std::floor(box / lattice_spacing()));
 }
 
-double Scene::grid_ceiling() const {
-  const double plate_top = drive().amplitude;
+std::int64_t Scene::lattice_layers() const {
   const auto per_layer = std::max<std::int64_t>(1, lattice_columns() * lattice_columns());
-  const double lattice_top = plate_top + static_cast<double>((particles + per_layer - 1) / per_layer) * lattice_spacing();
-  return std::max(lattice_top + 2.0, plate_top + 3.0 * depth() + 10.0);
+  return (particles + per_layer - 1) / per_layer;
+}
+
+double Scene::lattice_top() const {
+  return drive().amplitude + static_cast<double>(lattice_layers()) * lattice_spacing();
+}
+
+double Scene::grid_ceiling() const {
+  return std::max(lattice_top() + 2.0, drive().amplitude + 3.0 * depth() + 10.0);
+}
+
+double Scene::grid_cells() const {
+  const double columns = std::floor(box / largest_diameter());
+  return columns * columns * std::ceil((grid_ceiling() - grid_floor()) / largest_diameter());
 }
 
 std::int64_t Scene::particles_for_depth(double depth, double box) {
@@ -59,8 +70,7 @@ void Scene::validate() const {
            << drive().amplitude + 2.0 * largest_diameter() << " (A + 2 d_max) for these drive.gamma and drive.f_star";
       throw SceneError(what.str());
     }
-    const double columns = std::floor(box / largest_diameter());
-    const double cells = columns * columns * std::ceil((grid_ceiling() - grid_floor()) / largest_diameter());
+    const double cells = grid_cells();
     if (!(cells <= max_grid_cells)) {
       what << "the neighbour grid of this scene would need " << cells << " cells (allowed at most " << max_grid_cells
            << "): the plate amplitude A = " << drive().amplitude
@@ -75,6 +85,7 @@ void Scene::validate() const {
   require_in(static_cast<double>(cycles), "run.cycles", 1, 1e7);
   require_in(static_cast<double>(samples_per_cycle), "run.samples_per_cycle", 1, 1024);
   require_in(static_cast<double>(checkpoint_every), "run.checkpoint_every", 0, 1e7);
+  require_in(checkpoint_minutes, "run.checkpoint_minutes", 0.0, 10080.0);
 }
 
 }  // namespace granular

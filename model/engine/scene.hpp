@@ -59,6 +59,8 @@ struct Scene {
   std::int64_t cycles = 10;
   std::int64_t samples_per_cycle = 32;
   std::int64_t checkpoint_every = 50;  // cycles; 0 = only at the end
+  double checkpoint_minutes = 0.0;     // wall minutes: a checkpoint also at the first sample this long
+                                       // after the last one; 0 = off
 
   Scene() { contact.min_rebound_speed = 1e-4; }
 
@@ -71,11 +73,18 @@ struct Scene {
   [[nodiscard]] double frequency() const { return f_star * std::sqrt(gravity / depth()); }
   [[nodiscard]] PlateDrive drive() const { return PlateDrive::from_gamma_frequency(gamma, frequency()); }
   [[nodiscard]] double period() const { return 1.0 / frequency(); }
+  // The time of sample s, s T / samples_per_cycle (the runner samples there).
+  [[nodiscard]] double sample_time(std::int64_t s) const {
+    return static_cast<double>(s) * period() / static_cast<double>(samples_per_cycle);
+  }
 
   // The largest diameter, and the spacing and columns of the initial lattice.
   [[nodiscard]] double largest_diameter() const { return 1.0 + diameter_spread; }
   [[nodiscard]] double lattice_spacing() const { return largest_diameter() * (1.0 + initial_gap); }
   [[nodiscard]] std::int64_t lattice_columns() const;
+  // The initial lattice's layers (ceil(P / columns^2)) and the height of its top, A + layers spacing.
+  [[nodiscard]] std::int64_t lattice_layers() const;
+  [[nodiscard]] double lattice_top() const;
 
   // The neighbour grid's vertical extent (D), a function of the scene alone so
   // that it never changes during a run: from below the plate's lowest point to
@@ -84,6 +93,8 @@ struct Scene {
   [[nodiscard]] double grid_floor() const { return -drive().amplitude - largest_diameter(); }
   [[nodiscard]] double grid_ceiling() const;
   static constexpr double max_grid_cells = 1e8;
+  // The cells of that grid: floor(L / d_max)^2 columns, (ceiling - floor) / d_max layers.
+  [[nodiscard]] double grid_cells() const;
 
   // P for a depth N at this box: the inverse of depth(), rounded.
   [[nodiscard]] static std::int64_t particles_for_depth(double depth, double box);

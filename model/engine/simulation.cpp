@@ -187,7 +187,10 @@ void Simulation::record(const ContactOutcome& outcome, bool elastic, double over
     msg << "event loop: a contact at t = " << now_ << " gave a non-finite impulse (overlap " << overlap << ")";
     throw std::runtime_error(msg.str());
   }
-  if (outcome.floored) ++diagnostics_.floor_kicks;
+  if (outcome.floored) {
+    ++diagnostics_.floor_kicks;
+    diagnostics_.floor_energy += outcome.floor_energy;
+  }
   if (elastic) ++diagnostics_.tc_elastic;
   diagnostics_.deepest_overlap = std::max(diagnostics_.deepest_overlap, overlap);
   diagnostics_.deepest_in_window = std::max(diagnostics_.deepest_in_window, overlap);
@@ -339,6 +342,19 @@ void Simulation::step() {
 void Simulation::run_until(double t) {
   while (tree_.earliest_time() <= t) step();
   now_ = std::max(now_, t);
+}
+
+bool Simulation::run_until(double t, const std::function<bool(const Simulation&)>& stop) {
+  std::uint64_t since_poll = 0;
+  while (tree_.earliest_time() <= t) {
+    step();
+    if (++since_poll == poll_interval) {
+      since_poll = 0;
+      if (stop && stop(*this)) return false;
+    }
+  }
+  now_ = std::max(now_, t);
+  return true;
 }
 
 std::vector<Vec3> Simulation::positions_at(double t) const {

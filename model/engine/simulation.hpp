@@ -14,6 +14,7 @@
 // cell order, so that the candidates of a prediction lie close in memory. It
 // changes indices, not states; Particle::id keeps each sphere's identity.
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -63,6 +64,11 @@ struct Diagnostics {
   double deepest_in_window = 0.0; // D, the same since the window last closed (the runner's cycle); NaN: unknown
   double pair_virial = 0.0;       // sum over pair contacts of r_12 . J_1 (m D sqrt(gD)): pressure
   std::uint64_t floor_kicks = 0;  // contacts whose rebound the floor lifted
+  // m g D: the energy the floor added, the sum over its kicks of 1/2 m12 (s^2 - s_natural^2)
+  // (ContactOutcome::floor_energy). m is units.hpp's mass unit, the mass of a sphere of
+  // diameter D: every sphere's, so the mean, under layer.mass_law = "equal". NaN: unknown
+  // (a checkpoint written before it was counted).
+  double floor_energy = 0.0;
   std::uint64_t tc_elastic = 0;   // contacts made elastic by the TC rule
 };
 
@@ -79,6 +85,13 @@ class Simulation {
 
   // Processes every event with time <= t, then sets the clock to t.
   void run_until(double t);
+  // The same, asking `stop` after every poll_interval events (counted from the
+  // call) whether to stop early. If it says so, returns false at once: the
+  // state is at an event boundary, time() the last event's time, and a run
+  // restored from it (checkpoint.hpp) continues exactly as this one would have.
+  // Returns true when t was reached.
+  static constexpr std::uint64_t poll_interval = std::uint64_t{1} << 14;
+  bool run_until(double t, const std::function<bool(const Simulation&)>& stop);
   // Processes the single next event (tests step through the loop with it).
   void step();
 
