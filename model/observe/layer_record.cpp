@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "model/engine/units.hpp"
 
 namespace granular {
 
@@ -119,48 +120,53 @@ void LayerRecord::write(H5File& f, const std::string& group) const {
   f.set_attribute(group, "layer_bottom_percentile", kLayerBottomPercentile);
 
   const std::size_t s = samples_.size();
-  const auto samples_column = [&](const char* name, auto get) {
-    f.write_dataset<double>(prefix + std::string("samples/") + name, column<LayerSample, double>(samples_, get), {s});
+  const auto samples_column = [&](const char* name, const char* unit, auto get) {
+    f.write_dataset<double>(prefix + std::string("samples/") + name, column<LayerSample, double>(samples_, get), {s},
+                            {.unit = unit});
   };
   f.write_dataset<std::int64_t>(prefix + "samples/sample",
                                 column<LayerSample, std::int64_t>(samples_, [](const LayerSample& r) { return r.sample; }),
-                                {s});
-  samples_column("time", [](const LayerSample& r) { return r.time; });
-  samples_column("plate_height", [](const LayerSample& r) { return r.plate_height; });
-  samples_column("plate_velocity", [](const LayerSample& r) { return r.plate_velocity; });
-  samples_column("layer_bottom", [](const LayerSample& r) { return r.layer_bottom; });
-  samples_column("layer_mean", [](const LayerSample& r) { return r.layer_mean; });
+                                {s}, {.unit = unit::one});
+  samples_column("time", unit::time, [](const LayerSample& r) { return r.time; });
+  samples_column("plate_height", unit::length, [](const LayerSample& r) { return r.plate_height; });
+  samples_column("plate_velocity", unit::velocity, [](const LayerSample& r) { return r.plate_velocity; });
+  samples_column("layer_bottom", unit::length, [](const LayerSample& r) { return r.layer_bottom; });
+  samples_column("layer_mean", unit::length, [](const LayerSample& r) { return r.layer_mean; });
   for (const auto& field : EventCounts::fields) {
     // Cumulative counts (exact restore) and the contacts since the previous sample.
     std::vector<std::uint64_t> total, since(s);
     for (const LayerSample& r : samples_) total.push_back(r.counts.*field.member);
     for (std::size_t i = 0; i < s; ++i) since[i] = i == 0 ? total[0] : total[i] - total[i - 1];
-    f.write_dataset<std::uint64_t>(std::string(prefix + "samples/total/") + field.name, total, {s});
-    f.write_dataset<std::uint64_t>(std::string(prefix + "samples/since_previous/") + field.name, since, {s});
+    f.write_dataset<std::uint64_t>(std::string(prefix + "samples/total/") + field.name, total, {s},
+                                   {.unit = unit::one});
+    f.write_dataset<std::uint64_t>(std::string(prefix + "samples/since_previous/") + field.name, since, {s},
+                                   {.unit = unit::one});
   }
 
   const std::size_t g = fields_.size();
-  const auto pattern_column = [&](const char* name, auto get) {
-    f.write_dataset<double>(prefix + std::string("patterns/") + name, column<FieldSample, double>(fields_, get), {g});
+  const auto pattern_column = [&](const char* name, const char* unit, auto get) {
+    f.write_dataset<double>(prefix + std::string("patterns/") + name, column<FieldSample, double>(fields_, get), {g},
+                            {.unit = unit});
   };
   f.write_dataset<std::int64_t>(prefix + "patterns/sample",
                                 column<FieldSample, std::int64_t>(fields_, [](const FieldSample& r) { return r.sample; }),
-                                {g});
-  pattern_column("time", [](const FieldSample& r) { return r.time; });
-  pattern_column("lambda", [](const FieldSample& r) { return r.pattern.wavelength.wavelength; });
-  pattern_column("q2", [](const FieldSample& r) { return r.pattern.symmetry.q2; });
-  pattern_column("q4", [](const FieldSample& r) { return r.pattern.symmetry.q4; });
-  pattern_column("q6", [](const FieldSample& r) { return r.pattern.symmetry.q6; });
-  pattern_column("contrast", [](const FieldSample& r) { return r.pattern.contrast; });
-  pattern_column("peak_fraction", [](const FieldSample& r) { return r.pattern.peak_fraction; });
+                                {g}, {.unit = unit::one});
+  pattern_column("time", unit::time, [](const FieldSample& r) { return r.time; });
+  pattern_column("lambda", unit::length, [](const FieldSample& r) { return r.pattern.wavelength.wavelength; });
+  pattern_column("q2", unit::one, [](const FieldSample& r) { return r.pattern.symmetry.q2; });
+  pattern_column("q4", unit::one, [](const FieldSample& r) { return r.pattern.symmetry.q4; });
+  pattern_column("q6", unit::one, [](const FieldSample& r) { return r.pattern.symmetry.q6; });
+  pattern_column("contrast", unit::length, [](const FieldSample& r) { return r.pattern.contrast; });
+  pattern_column("peak_fraction", unit::one, [](const FieldSample& r) { return r.pattern.peak_fraction; });
 
   const std::size_t k = kept_.size(), cells = static_cast<std::size_t>(cells_per_side_);
   std::vector<float> heights;
   heights.reserve(k * cells * cells);
   for (const KeptField& field : kept_) heights.insert(heights.end(), field.heights.begin(), field.heights.end());
   f.write_dataset<std::int64_t>(prefix + "fields/sample",
-                                column<KeptField, std::int64_t>(kept_, [](const KeptField& r) { return r.sample; }), {k});
-  f.write_dataset<float>(prefix + "fields/heights", heights, {k, cells, cells}, {.compress = true});
+                                column<KeptField, std::int64_t>(kept_, [](const KeptField& r) { return r.sample; }), {k},
+                                {.unit = unit::one});
+  f.write_dataset<float>(prefix + "fields/heights", heights, {k, cells, cells}, {.compress = true, .unit = unit::length});
 }
 
 void LayerRecord::read(const H5File& f, std::int64_t next_sample, const std::string& group) {

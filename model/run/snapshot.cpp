@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "model/engine/units.hpp"
 #include "model/io/atomic_file.hpp"
 #include "model/io/hdf5_file.hpp"
 
@@ -116,19 +117,19 @@ void write_snapshot(const std::filesystem::path& stem, const Simulation& sim, do
   const double L = sim.scene().box, h = sim.drive().height(t);
   write_atomically(h5_path, [&](const std::filesystem::path& tmp) {
     H5File f = H5File::create(tmp.string());
-    f.write_dataset<double>("position", position, {n, 3});
-    f.write_dataset<double>("velocity", velocity, {n, 3});
-    f.write_dataset<double>("spin", spin, {n, 3});
-    f.write_dataset<double>("diameter", diameter, {n});
-    f.write_dataset<double>("speed", speed, {n});
-    f.write_dataset<std::int32_t>("id", id, {n});
-    f.write_dataset<std::int32_t>("vertices", vertices, {n});
+    f.write_dataset<double>("position", position, {n, 3}, {.unit = unit::length});
+    f.write_dataset<double>("velocity", velocity, {n, 3}, {.unit = unit::velocity});
+    f.write_dataset<double>("spin", spin, {n, 3}, {.unit = unit::spin});
+    f.write_dataset<double>("diameter", diameter, {n}, {.unit = unit::length});
+    f.write_dataset<double>("speed", speed, {n}, {.unit = unit::velocity});
+    f.write_dataset<std::int32_t>("id", id, {n}, {.unit = unit::one});
+    f.write_dataset<std::int32_t>("vertices", vertices, {n}, {.unit = unit::one});
     f.set_attribute("/", "time", t);
     f.set_attribute("/", "box", L);
     f.set_attribute("/", "particles", static_cast<std::int64_t>(n));
     if (plate) {
       const std::vector<double> corners = {0.0, 0.0, h, L, 0.0, h, L, L, h, 0.0, L, h};
-      f.write_dataset<double>("plate/corners", corners, {4, 3});
+      f.write_dataset<double>("plate/corners", corners, {4, 3}, {.unit = unit::length});
       f.set_attribute("/", "plate_height", h);
       f.set_attribute("/", "plate_velocity", sim.drive().velocity(t));
     }
