@@ -91,6 +91,8 @@ TEST(SceneFile, OutOfRangeValueNamesKeyAndRange) {
            {"layer", "diameter_spread = 0.5", "layer.diameter_spread"},
            {"regularisation", "min_rebound_speed = 1.0", "regularisation.min_rebound_speed"},
            {"run", "samples_per_cycle = 0", "run.samples_per_cycle"},
+           {"run", "checkpoint_minutes = -1", "run.checkpoint_minutes"},
+           {"run", "checkpoint_minutes = 20000", "run.checkpoint_minutes"},
        }) {
     const std::string e = error_of(with(table, line));
     EXPECT_NE(e.find(key), std::string::npos) << line << ": " << e;
@@ -108,6 +110,23 @@ TEST(SceneFile, BadEnumValuesAreNamedWithTheirChoices) {
   const std::string e = error_of(with("layer", "mass_law = \"heavy\""));
   EXPECT_NE(e.find("layer.mass_law"), std::string::npos) << e;
   EXPECT_NE(e.find("volume"), std::string::npos) << e;
+}
+
+// Regression: a depth that rounds to no sphere was reported as layer.particles.
+TEST(SceneFile, ADepthThatRoundsToNoSphereIsNamedAsLayerDepth) {
+  std::string text = minimal;
+  text.replace(text.find("particles = 30000"), 17, "depth = 1e-6");
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("layer.depth"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed at least"), std::string::npos) << e;
+  EXPECT_EQ(e.find("layer.particles"), std::string::npos) << e;
+}
+
+TEST(SceneFile, CheckpointMinutesIsReadAndKeptInTheCanonicalText) {
+  const Scene s = parse_scene(with("run", "checkpoint_minutes = 30"));
+  EXPECT_EQ(s.checkpoint_minutes, 30.0);
+  EXPECT_EQ(parse_scene(to_toml(s)).checkpoint_minutes, 30.0);
+  EXPECT_EQ(parse_scene(minimal).checkpoint_minutes, 0.0);  // off by default
 }
 
 TEST(SceneFile, ParticlesAndDepthTogetherAreRefused) {

@@ -20,7 +20,7 @@ const std::map<std::string, std::set<std::string>>& schema() {
       {"regularisation", {"min_rebound_speed", "tc_duration"}},
       {"container", {"kind", "lid_height"}},
       {"initial", {"seed", "speed", "gap"}},
-      {"run", {"cycles", "samples_per_cycle", "checkpoint_every"}},
+      {"run", {"cycles", "samples_per_cycle", "checkpoint_every", "checkpoint_minutes"}},
   };
   return tables;
 }
@@ -117,6 +117,13 @@ Scene parse_scene(std::string_view text, std::string_view source) {
     const double depth = in.number("layer", "depth", 0.0);
     if (!(depth > 0.0 && depth <= 1e3)) in.fail("layer.depth", "is out of range: allowed (0, 1000]");
     s.particles = Scene::particles_for_depth(depth, box);
+    if (s.particles < 1) {
+      std::ostringstream least;
+      least.precision(6);
+      least << "= " << depth << " gives no sphere in this layer.box (P rounds to 0): allowed at least "
+            << 0.5 * (pi / 6.0) / (box * box * packing_fraction) << " (half a sphere) at layer.box = " << box;
+      in.fail("layer.depth", least.str());
+    }
   }
   s.diameter_spread = in.number("layer", "diameter_spread", s.diameter_spread);
   const std::string law = in.text("layer", "mass_law", "equal");
@@ -151,6 +158,7 @@ Scene parse_scene(std::string_view text, std::string_view source) {
   s.cycles = in.integer("run", "cycles", s.cycles, true);
   s.samples_per_cycle = in.integer("run", "samples_per_cycle", s.samples_per_cycle);
   s.checkpoint_every = in.integer("run", "checkpoint_every", s.checkpoint_every);
+  s.checkpoint_minutes = in.number("run", "checkpoint_minutes", s.checkpoint_minutes);
 
   try {
     s.validate();
@@ -185,7 +193,7 @@ std::string to_toml(const Scene& s) {
   out << "\n";
   out << "[initial]\nseed = " << s.seed << "\nspeed = " << s.initial_speed << "\ngap = " << s.initial_gap << "\n\n"
       << "[run]\ncycles = " << s.cycles << "\nsamples_per_cycle = " << s.samples_per_cycle
-      << "\ncheckpoint_every = " << s.checkpoint_every << "\n";
+      << "\ncheckpoint_every = " << s.checkpoint_every << "\ncheckpoint_minutes = " << s.checkpoint_minutes << "\n";
   return out.str();
 }
 
