@@ -3,8 +3,26 @@
 // run continues bit for bit as the uninterrupted one would (README.md,
 // "Checkpoints"). It holds the canonical scene text (a resume under another
 // scene is refused), every sphere's delayed state, its pending event, the event
-// counters and diagnostics, and the caller's run record (cycle log rows).
+// counters and diagnostics, and the caller's run record (cycle log rows); every
+// dataset names its unit (attribute "unit", units.hpp).
 // Written atomically: write, fsync, rename (atomic_file.hpp).
+//
+// Format version 2 (this build writes it) ends with the root attribute
+// "digest", H5File::content_digest of everything else in the file, the
+// caller's groups included; a file whose contents do not match it is refused.
+// Version 1 files (no digest) are still read, with the state checks below
+// alone; the next checkpoint of the run is written as version 2.
+//
+// Whatever the version, a restored state is checked before it is used, and
+// refused with a message naming what failed: every value finite; radii within
+// the scene's diameter spread, inverse masses and inertias those of the scene's
+// mass law; every sphere inside the container (side walls, above the plate's
+// lowest point, below the lid) and slower than any contact of the scene could
+// make it; stamps not after the checkpoint's time and pending events not
+// before it; ids a permutation; every sphere in its stored cell; no overlap
+// deeper than 1e-6 D (the grid's neighbours, and all pairs up to 10^4 spheres);
+// and a cycle log of cycles 1, 2, ... whose times, wall times and cumulative
+// counts never decrease, agreeing with the state's time and next sample.
 #include <functional>
 #include <limits>
 #include <span>
@@ -52,7 +70,10 @@ struct Restored {
   RunRecord record;
 };
 
-// Throws if the file's scene differs from `scene` (canonical text), naming the file.
+// Throws std::runtime_error naming the file if the file's scene differs from
+// `scene` but for run.cycles, run.checkpoint_every and run.checkpoint_minutes
+// (naming the first key that differs), if its digest does not match, or if the
+// state fails a check above (naming the check).
 [[nodiscard]] Restored load_checkpoint(const std::string& path, const Scene& scene);
 
 // The diagnostics of an open checkpoint alone (the deepest overlap and what the
