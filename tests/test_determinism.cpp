@@ -91,15 +91,16 @@ TEST(Determinism, SamplingDoesNotChangeTheRun) {
 void expect_stop_and_resume_equal_straight(const Scene& scene, std::int64_t stop_at) {
   TempFolder tmp;
   double window_at_stop = -1.0;  // the straight run's deepest overlap in the cycle in progress at stop_at
-  const RunResult straight =
-      run_scene(scene, {tmp.str("straight"), false, false, {}}, [&](const Simulation& sim, std::int64_t sample, double) {
-        if (sample == stop_at) window_at_stop = sim.diagnostics().deepest_in_window;
-      });
+  const RunResult straight = run_scene(scene, {.folder = tmp.str("straight"), .progress = false},
+                                       [&](const Simulation& sim, std::int64_t sample, double) {
+                                         if (sample == stop_at) window_at_stop = sim.diagnostics().deepest_in_window;
+                                       });
   ASSERT_EQ(straight.status, RunStatus::finished);
   const std::string folder = tmp.str("stopped");
-  const RunResult part = run_scene(scene, {folder, false, false, {}}, [&](const Simulation&, std::int64_t sample, double) {
-    if (sample == stop_at) request_stop();
-  });
+  const RunResult part =
+      run_scene(scene, {.folder = folder, .progress = false}, [&](const Simulation&, std::int64_t sample, double) {
+        if (sample == stop_at) request_stop();
+      });
   clear_stop();
   ASSERT_EQ(part.status, RunStatus::interrupted);
   if (stop_at % scene.samples_per_cycle != 0) {  // mid-cycle: the window in progress is checkpointed
@@ -108,7 +109,7 @@ void expect_stop_and_resume_equal_straight(const Scene& scene, std::int64_t stop
     EXPECT_EQ(std::memcmp(&saved, &window_at_stop, sizeof saved), 0) << saved << " saved, " << window_at_stop;
   }
   EXPECT_EQ(static_cast<std::int64_t>(part.record.cycles.size()), stop_at / scene.samples_per_cycle);
-  const RunResult rest = run_scene(scene, {folder, true, false, {}});
+  const RunResult rest = run_scene(scene, {.folder = folder, .resume = true, .progress = false});
   ASSERT_EQ(rest.status, RunStatus::finished);
   EXPECT_EQ(static_cast<std::int64_t>(rest.record.cycles.size()), scene.cycles);
   EXPECT_EQ(rest.counts.all(), straight.counts.all());
@@ -137,10 +138,11 @@ TEST(Determinism, MidCycleStopAndResumeEqualsStraightRun) {
 
 // Regression: the grid's height was once taken from the spheres' heights, so it
 // changed at each renumbering and on restore when the layer was thrown high
-// (low f*), and a resumed run diverged. At f* = 0.1, Gamma = 3 the plate
-// amplitude is about 20 D.
+// (low f*), and a resumed run diverged. At f* = 0.105, Gamma = 4 and N = 1 the
+// plate amplitude is 9.2 D (within the box side, as the runner requires), and
+// the layer is thrown to z = 42 D, 20 D above the grid's ceiling.
 TEST(Determinism, ResumeIsExactWhenTheLayerIsThrownFarAboveTheGrid) {
-  Scene s = testing::small_scene(300, 10.0, 3.0, 0.1);
+  Scene s = testing::small_scene(111, 10.0, 4.0, 0.105);
   s.cycles = 4;
   s.samples_per_cycle = 8;
   s.checkpoint_every = 0;
@@ -155,9 +157,9 @@ TEST(Determinism, AFinishedRunCanBeExtendedByRaisingItsCycles) {
   TempFolder tmp;
   Scene s = determinism_scene(2);
   s.particles = 200;
-  run_scene(s, {tmp.str("run"), false, false, {}});
+  run_scene(s, {.folder = tmp.str("run"), .progress = false});
   s.cycles = 3;
-  const RunResult more = run_scene(s, {tmp.str("run"), true, false, {}});
+  const RunResult more = run_scene(s, {.folder = tmp.str("run"), .resume = true, .progress = false});
   EXPECT_EQ(more.record.cycles.size(), 3u);
 }
 
@@ -165,9 +167,9 @@ TEST(Determinism, ResumeUnderAnotherSceneIsRefused) {
   TempFolder tmp;
   Scene s = determinism_scene(1);
   s.particles = 200;
-  run_scene(s, {tmp.str("run"), false, false, {}});
+  run_scene(s, {.folder = tmp.str("run"), .progress = false});
   s.gamma = 3.5;
-  EXPECT_THROW(run_scene(s, {tmp.str("run"), true, false, {}}), std::runtime_error);
+  EXPECT_THROW(run_scene(s, {.folder = tmp.str("run"), .resume = true, .progress = false}), std::runtime_error);
 }
 
 // Every sphere of a mid-run state is in its stored cell; one that is not (as in

@@ -28,7 +28,7 @@ Measured run_reduced(double gamma, double f_star, std::int64_t cycles, std::int6
   s.samples_per_cycle = 32;
   s.checkpoint_every = 0;
   LayerRecord record(32, 1, 6);
-  run_scene(s, {tmp.str("run"), false, false, {}},
+  run_scene(s, {.folder = tmp.str("run"), .progress = false},
             [&](const Simulation& sim, std::int64_t sample, double t) { record.observe(sim, sample, t); });
   const std::vector<CycleState> states = cycle_states(record, s.particles);
   Measured m;

@@ -73,7 +73,7 @@ Recorded run_recorded(const Scene& s, const std::string& folder, bool resume, st
     const H5File cp = H5File::open_read(checkpoint_path(folder));
     record.read(cp, cp.read_attribute<std::int64_t>("/", "next_sample"));
   }
-  RunOptions options{folder, resume, false, {}};
+  RunOptions options{.folder = folder, .resume = resume, .progress = false};
   options.save_with_checkpoint = [&](H5File& f) { record.write(f); };
   RunResult result = run_scene(s, options, [&](const Simulation& sim, std::int64_t sample, double t) {
     record.observe(sim, sample, t);
@@ -192,7 +192,7 @@ TEST(LayerRecord, ARecordWrittenBeforeThePeakFractionWasMeasuredReadsItAsNotMeas
 TEST(LayerRecord, OpenRefusesACheckpointWithoutARecordAndASamplingWithout32Phases) {
   TempFolder tmp;
   Scene s = record_scene(1);
-  run_scene(s, {tmp.str("run"), false, false, {}});  // no record
+  run_scene(s, {.folder = tmp.str("run"), .progress = false});  // no record
   EXPECT_THROW((void)open_layer_record(s, checkpoint_path(tmp.str("run")), true), std::invalid_argument);  // S = 8
   s.samples_per_cycle = 64;
   EXPECT_THROW((void)open_layer_record(s, checkpoint_path(tmp.str("run")), true), std::runtime_error);

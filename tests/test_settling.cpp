@@ -181,7 +181,7 @@ TEST(Settling, CycleStatesOfARealRecordAddUpToTheRunsCounts) {
   s.samples_per_cycle = 8;
   s.checkpoint_every = 0;
   LayerRecord record(8, 2, 2);
-  const RunResult r = run_scene(s, {tmp.str("run"), false, false, {}},
+  const RunResult r = run_scene(s, {.folder = tmp.str("run"), .progress = false},
                                 [&](const Simulation& sim, std::int64_t sample, double t) { record.observe(sim, sample, t); });
   const std::vector<CycleState> states = cycle_states(record, s.particles);
   ASSERT_EQ(states.size(), 3u);

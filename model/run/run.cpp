@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "model/io/atomic_file.hpp"
+#include "model/io/hdf5_file.hpp"
 #include "model/engine/initial_condition.hpp"
 #include "model/run/scene_file.hpp"
 
@@ -91,22 +93,101 @@ std::string cycles_csv(const RunRecord& record, double period) {
   return out.str();
 }
 
+namespace {
+
+[[noreturn]] void refuse(const std::string& key, const std::string& what) {
+  throw SceneError("scene key '" + key + "' " + what);
+}
+
+std::string text(double x) {
+  std::ostringstream o;
+  o.precision(6);
+  o << x;
+  return o.str();
+}
+
+// The cycles a run folder's checkpoint has done, for the refusal's message ("" if unreadable).
+std::string cycles_done(const std::string& checkpoint) {
+  try {
+    const RunRecord record = read_run_record(H5File::open_read(checkpoint));
+    return " at cycle " + std::to_string(record.cycles.size());
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
+}  // namespace
+
+void check_runnable(const Scene& s) {
+  s.validate();
+  if (s.container != Container::vibrated_box)
+    refuse("container.kind", "= \"periodic_gas\" cannot be run: the runner sets up a vibrated_box's initial layer "
+                             "(a periodic gas is set up by its caller); allowed \"vibrated_box\"");
+  if (s.lattice_columns() < 2)
+    refuse("layer.box", "= " + text(s.box) + " is too small for a layer: the initial lattice needs 2 columns a side; "
+                        "allowed layer.box >= " + text(2.0 * s.lattice_spacing()) +
+                        " (twice the lattice spacing (1 + layer.diameter_spread)(1 + initial.gap))");
+  const double H = s.depth();
+  if (H > s.box)
+    refuse("layer.particles", "(or layer.depth) gives a depth H = " + text(H) + " D above the box side layer.box = " +
+                              text(s.box) + " D: allowed H <= L");
+  if (s.lid_height) {
+    if (H >= *s.lid_height)
+      refuse("container.lid_height", "= " + text(*s.lid_height) + " is below the depth H = " + text(H) +
+                                     " D: allowed above H");
+    if (s.lattice_top() > *s.lid_height)
+      refuse("container.lid_height", "= " + text(*s.lid_height) + " is below the top of the initial lattice: allowed "
+                                     "at least " + text(s.lattice_top()) + " D for these layer and drive keys");
+  }
+  const double A = s.drive().amplitude;
+  if (A > s.box)
+    refuse("drive.f_star", "(with drive.gamma) gives a plate amplitude A = " + text(A) + " D above the box side "
+                           "layer.box = " + text(s.box) + " D: allowed A <= L (raise drive.f_star or lower drive.gamma)");
+  const double cells = s.grid_cells();
+  const double allowed = std::max(min_grid_cells_allowed, grid_cells_per_sphere * static_cast<double>(s.particles));
+  if (!(cells <= allowed))
+    refuse("layer.box", "(with the drive and the depth) needs a neighbour grid of " + text(cells) +
+                        " cells: allowed at most max(1e6, 100 P) = " + text(allowed) +
+                        " (a smaller box, fewer layers above the plate: a higher drive.f_star or lower drive.gamma)");
+}
+
 RunResult run_scene(const Scene& scene, const RunOptions& options, const Observer& observe) {
-  std::filesystem::create_directories(options.folder);
+  check_runnable(scene);
+  if (options.resume && options.overwrite)
+    throw std::invalid_argument("run_scene: resume and overwrite together; choose one");
   const std::string cp = checkpoint_path(options.folder);
+  const bool existing = std::filesystem::exists(cp);
+  if (existing && !options.resume && !options.overwrite)
+    throw std::runtime_error("run folder '" + options.folder + "' already holds a run (checkpoint.h5" + cycles_done(cp) +
+                             "); refusing to replace it: continue it with --resume, or start over with --overwrite");
+  std::filesystem::create_directories(options.folder);
   std::optional<Simulation> sim;
   RunRecord record;
-  if (options.resume && std::filesystem::exists(cp)) {
+  RunResult result;
+  if (existing && options.resume) {
     Restored restored = load_checkpoint(cp, scene);
     sim.emplace(std::move(restored.simulation));
     record = std::move(restored.record);
+    result.resumed_at = record.next_sample;
+    if (options.progress) {
+      const std::int64_t done = record.next_sample - 1, into = done % scene.samples_per_cycle;
+      std::printf("resuming %s from its checkpoint after cycle %lld of %lld", options.folder.c_str(),
+                  static_cast<long long>(done / scene.samples_per_cycle), static_cast<long long>(scene.cycles));
+      if (into > 0)
+        std::printf(" and %lld of the %lld samples of the next", static_cast<long long>(into),
+                    static_cast<long long>(scene.samples_per_cycle));
+      std::printf(" (t = %.6f)\n", sim->time());
+      std::fflush(stdout);
+    }
   } else {
+    // Overwriting: the old state goes first, so that the folder never pairs it with the new scene.toml.
+    if (existing) std::filesystem::remove(cp);
+    if (options.resume && options.progress) std::printf("no checkpoint in %s: starting afresh\n", options.folder.c_str());
     sim.emplace(scene, make_initial_layer(scene));
   }
   // Only now, after a resume was accepted: the folder's files describe one run.
   write_text_atomically(options.folder + "/scene.toml", to_toml(scene));
 
-  const double period = scene.period();
   const std::int64_t per_cycle = scene.samples_per_cycle;
   const std::int64_t last_sample = scene.cycles * per_cycle;
   const double wall_before = record.wall_seconds;
@@ -114,24 +195,48 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, const Observe
   const auto wall = [&] {
     return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
+  auto last_checkpoint = wall_start;
+  const auto checkpoint = [&] {
+    write_outputs(options, *sim, record);
+    last_checkpoint = std::chrono::steady_clock::now();
+  };
+  const auto minutes_since_checkpoint = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() / 60.0;
+  };
+  const auto stop = [&](const Simulation& s) { return stop_requested() || (options.stop_when && options.stop_when(s)); };
   Progress progress(options.progress);
   progress.start(record.next_sample / per_cycle);
+  // Asked every poll_interval events: the progress line on wall time, and the stop.
+  const auto poll = [&](const Simulation& s) {
+    progress.show((record.next_sample - 1) / per_cycle, scene.cycles, s.time(), s.counts().all(), wall() - wall_before);
+    return stop(s);
+  };
 
-  RunResult result;
   for (std::int64_t s = record.next_sample; s <= last_sample; ++s) {
-    const double t = static_cast<double>(s) * period / static_cast<double>(per_cycle);
-    sim->run_until(t);
+    const double t = scene.sample_time(s);
+    if (!sim->run_until(t, poll)) {  // stopped between samples: record.next_sample is still s
+      result.status = RunStatus::interrupted;
+      break;
+    }
     if (observe) observe(*sim, s, t);
     record.next_sample = s + 1;
+    bool written = false;
     if (s % per_cycle == 0) {
       const std::int64_t cycle = s / per_cycle;
       record.wall_seconds = wall();
       record.cycles.push_back({cycle, t, record.wall_seconds, sim->counts(), sim->close_overlap_window()});
-      if (scene.checkpoint_every > 0 && cycle % scene.checkpoint_every == 0 && s != last_sample)
-        write_outputs(options, *sim, record);
+      if (scene.checkpoint_every > 0 && cycle % scene.checkpoint_every == 0 && s != last_sample) {
+        checkpoint();
+        written = true;
+      }
+    }
+    if (!written && scene.checkpoint_minutes > 0.0 && s != last_sample &&
+        minutes_since_checkpoint() >= scene.checkpoint_minutes) {
+      record.wall_seconds = wall();
+      checkpoint();
     }
     progress.show(s / per_cycle, scene.cycles, t, sim->counts().all(), wall() - wall_before);
-    if (stop_requested() && s != last_sample) {
+    if (s != last_sample && stop(*sim)) {
       result.status = RunStatus::interrupted;
       break;
     }

@@ -1,8 +1,14 @@
 #pragma once
 // Running a scene for its cycles: sampling at fixed drive phases, checkpoints
-// every K cycles, resume, progress on a terminal, and a clean stop on SIGINT or
-// SIGTERM (a checkpoint is written first). Drivers of the claims build on this;
-// what they measure they do in an Observer, called at every sample.
+// every K cycles (and every M wall minutes, if asked), resume, progress on a
+// terminal, and a clean stop on SIGINT or SIGTERM (a checkpoint is written
+// first). Drivers of the claims build on this; what they measure they do in an
+// Observer, called at every sample.
+//
+// A stop is seen within Simulation::poll_interval events, between samples too:
+// the run then stops at that event and checkpoints there (its record's
+// next_sample the sample not yet reached), and a resume from it ends in the
+// same bits as the uninterrupted run.
 //
 // Outputs in the run folder (README.md, "Runner outputs"):
 //   checkpoint.h5  the latest complete state (checkpoint.hpp), atomically replaced
@@ -22,13 +28,25 @@ namespace granular {
 // It may read the simulation but not change it.
 using Observer = std::function<void(const Simulation& sim, std::int64_t sample, double t)>;
 
+// What to do with a run already in the folder (a checkpoint.h5 there): resume
+// continues it (under the same scene only: load_checkpoint); overwrite starts
+// over, removing that checkpoint first; with neither, run_scene refuses and
+// changes nothing. A folder without a checkpoint starts afresh either way.
 struct RunOptions {
   std::string folder;   // where checkpoint.h5, cycles.csv, scene.toml go
   bool resume = false;  // continue from folder/checkpoint.h5 if it exists
-  bool progress = true; // a progress line on stderr, when stderr is a terminal
+  // A progress line on stderr when stderr is a terminal (updated every 0.5 s
+  // of wall time, from inside the event loop too), and a line on stdout
+  // naming the cycle a resumed run continues from.
+  bool progress = true;
   // Writes an Observer's record into every checkpoint file (save_checkpoint's
   // extra), so that the record and the state it belongs to are always one.
-  std::function<void(H5File&)> save_with_checkpoint;
+  std::function<void(H5File&)> save_with_checkpoint = {};
+  bool overwrite = false;  // start over from a folder holding a run (with resume: an error)
+  // Asked, beside the stop flag, at every sample and every poll_interval
+  // events: true stops the run there as a signal does (a driver's own limit;
+  // tests stop at a chosen event with it).
+  std::function<bool(const Simulation&)> stop_when = {};
 };
 
 enum class RunStatus { finished, interrupted };
@@ -40,9 +58,24 @@ struct RunResult {
   Diagnostics diagnostics;
   double time = 0.0;
   double final_overlap = 0.0;  // deepest overlap in the final state, by a full scan (D)
+  std::int64_t resumed_at = 0;  // the sample a resumed run continued at; 0: started afresh
 };
 
+// Throws SceneError if run_scene refuses `scene` (see check_runnable), and
+// std::runtime_error if the folder holds a run and options ask neither to
+// resume nor to overwrite it, or if its checkpoint cannot be resumed.
 RunResult run_scene(const Scene& scene, const RunOptions& options, const Observer& observe = {});
+
+// Every check run_scene makes of a scene before it starts, so that a driver's
+// `check` refuses what its `run` would: Scene::validate, then the runner's own,
+// each a SceneError naming the key and the allowed range: a vibrated_box
+// container (the runner sets up its initial layer; a periodic gas places its
+// own spheres); a box of at least 2 lattice columns a side (a layer, not a
+// column of spheres); a depth H at most the box side and below the lid; a lid
+// above the initial lattice; a plate amplitude A at most the box side; and a
+// neighbour grid of at most max(10^6, 100 P) cells (400 bytes per sphere).
+void check_runnable(const Scene& scene);
+inline constexpr double min_grid_cells_allowed = 1e6, grid_cells_per_sphere = 100.0;
 
 // The run folder's file names.
 std::string checkpoint_path(const std::string& folder);
