@@ -1,13 +1,15 @@
 // granular: run a scene from a TOML file, with checkpoints and resume.
 //
-//   granular run SCENE.toml [--out DIR] [--resume] [--quiet] [--record]
-//   granular check SCENE.toml     validate and print the derived parameters
+//   granular run SCENE.toml [--out DIR] [--resume | --overwrite] [--quiet] [--record]
+//                                 a folder that holds a run is refused unless --resume or --overwrite
+//   granular check SCENE.toml     every check `run` makes of the scene, and the derived parameters
 //   granular summary DIR [--from N]
 //                                 a run's means per cycle from cycle N on, from its checkpoint
 //   granular pattern DIR [--window W]
 //                                 the pattern of a run made with --record, over its last W cycles
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <span>
@@ -28,12 +30,33 @@ void print_derived(const Scene& s) {
               s.box, s.depth());
   std::printf("Gamma = %g, f* = %g: f = %.6f sqrt(g/D), T = %.6f sqrt(D/g), A = %.6f D\n", s.gamma, s.f_star,
               s.frequency(), s.period(), d.amplitude);
+  std::printf("neighbour grid: %.0f cells (%.1f per sphere)\n", s.grid_cells(),
+              s.grid_cells() / static_cast<double>(s.particles));
+}
+
+// The scene of a file, with every check the runner makes of it.
+Scene runnable_scene(const std::string& path) {
+  const Scene scene = load_scene(path);
+  try {
+    check_runnable(scene);
+  } catch (const SceneError& e) {
+    throw SceneError(path + ": " + e.what());
+  }
+  return scene;
+}
+
+// The energy the rebound floor added, or "unknown" (a checkpoint written before it was counted).
+std::string floor_energy_text(double e) {
+  if (std::isnan(e)) return "unknown";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3e", e);
+  return buffer;
 }
 
 // record_layer: keep a layer record (layer_record.hpp). A resumed run whose
 // checkpoint holds one keeps it anyway, so that a resume never drops it.
-int run(const std::string& path, const std::string& out, bool resume, bool quiet, bool record_layer) {
-  const Scene scene = load_scene(path);
+int run(const std::string& path, const std::string& out, bool resume, bool overwrite, bool quiet, bool record_layer) {
+  const Scene scene = runnable_scene(path);
   const std::string folder = out.empty() ? std::filesystem::path(path).stem().string() : out;
   if (!quiet) print_derived(scene);
   const std::string cp = checkpoint_path(folder);
@@ -42,7 +65,7 @@ int run(const std::string& path, const std::string& out, bool resume, bool quiet
     if (!quiet) std::printf("the checkpoint holds a layer record: recording on\n");
   }
   std::optional<LayerRecord> record;
-  RunOptions options{folder, resume, !quiet, {}};
+  RunOptions options{.folder = folder, .resume = resume, .progress = !quiet, .overwrite = overwrite};
   Observer observe;
   if (record_layer) {
     record.emplace(open_layer_record(scene, cp, resume));
@@ -65,9 +88,10 @@ int run(const std::string& path, const std::string& out, bool resume, bool quiet
   if (cycles > 0)
     std::printf("collisions per particle per cycle: %.2f\n",
                 c.contacts_per_particle(scene.particles) / cycles);
-  std::printf("deepest overlap at a contact: %.3e D, in the final state: %.3e D; rebound-floor kicks: %llu; "
-              "TC elastic: %llu\n",
+  std::printf("deepest overlap at a contact: %.3e D, in the final state: %.3e D; rebound-floor kicks: %llu "
+              "(energy added: %s m g D); TC elastic: %llu\n",
               r.diagnostics.deepest_overlap, r.final_overlap, static_cast<unsigned long long>(r.diagnostics.floor_kicks),
+              floor_energy_text(r.diagnostics.floor_energy).c_str(),
               static_cast<unsigned long long>(r.diagnostics.tc_elastic));
   std::printf("outputs in %s/: checkpoint.h5%s, cycles.csv, scene.toml\n", folder.c_str(),
               record_layer ? " (with the layer record)" : "");
@@ -101,9 +125,10 @@ int summary(const std::string& folder, std::int64_t from) {
     std::printf("deepest overlap at a contact over these cycles: %.3e D (%zu of them recorded it)\n",
                 recorded.deepest, recorded.cycles);
   const Diagnostics diag = read_diagnostics(f);
-  std::printf("deepest overlap at a contact %.3e D; rebound-floor kicks %llu; TC elastic %llu (whole run)\n",
+  std::printf("deepest overlap at a contact %.3e D; rebound-floor kicks %llu (energy added: %s m g D); "
+              "TC elastic %llu (whole run)\n",
               diag.deepest_overlap, static_cast<unsigned long long>(diag.floor_kicks),
-              static_cast<unsigned long long>(diag.tc_elastic));
+              floor_energy_text(diag.floor_energy).c_str(), static_cast<unsigned long long>(diag.tc_elastic));
   if (f.has_attribute("/", "commit"))
     std::printf("latest session: commit %s on %s\n", f.read_attribute<std::string>("/", "commit").c_str(),
                 f.read_attribute<std::string>("/", "machine").c_str());
@@ -152,34 +177,43 @@ int pattern(const std::string& folder, std::int64_t window) {
 int main(int argc, char** argv) {
   CLI::App app{"granular: event-driven simulation of a vertically vibrated granular layer"};
   app.require_subcommand(1);
+  // Files and folders are not checked here (CLI11 would exit 105): a missing
+  // one is an input error like any other, named with status 2 below.
   std::string path, out;
-  bool resume = false, quiet = false;
+  bool resume = false, overwrite = false, quiet = false;
   auto* run_cmd = app.add_subcommand("run", "run a scene, checkpointing as it goes");
-  run_cmd->add_option("scene", path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("scene", path, "scene file (TOML)")->required();
   run_cmd->add_option("--out", out, "run folder (default: the scene file's name)");
-  run_cmd->add_flag("--resume", resume, "continue from the run folder's checkpoint if there is one");
+  auto* resume_flag =
+      run_cmd->add_flag("--resume", resume, "continue from the run folder's checkpoint if there is one");
+  run_cmd->add_flag("--overwrite", overwrite, "start over, replacing the run the folder holds")->excludes(resume_flag);
   run_cmd->add_flag("--quiet", quiet, "no progress line and no parameter summary");
   bool record_layer = false;
   run_cmd->add_flag("--record", record_layer, "record the layer and its height fields (README.md, \"Layer record\")");
   auto* check_cmd = app.add_subcommand("check", "validate a scene file and print its derived parameters");
-  check_cmd->add_option("scene", path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  check_cmd->add_option("scene", path, "scene file (TOML)")->required();
   std::int64_t from = 0;
   auto* summary_cmd = app.add_subcommand("summary", "a run's means per cycle, from its checkpoint");
-  summary_cmd->add_option("folder", out, "run folder")->required()->check(CLI::ExistingDirectory);
+  summary_cmd->add_option("folder", out, "run folder")->required();
   summary_cmd->add_option("--from", from, "skip the cycles up to this one (the transient)")->check(CLI::NonNegativeNumber);
   std::int64_t window = 20;
   auto* pattern_cmd = app.add_subcommand("pattern", "the pattern of a run made with --record, over its last cycles");
-  pattern_cmd->add_option("folder", out, "run folder")->required()->check(CLI::ExistingDirectory);
+  pattern_cmd->add_option("folder", out, "run folder")->required();
   pattern_cmd->add_option("--window", window, "cycles to average over")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help exits 0; an input error exits 2, as every other one below does.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   try {
     if (*summary_cmd) return summary(out, from);
     if (*pattern_cmd) return pattern(out, window);
     if (*check_cmd) {
-      print_derived(load_scene(path));
+      print_derived(runnable_scene(path));
       return 0;
     }
-    return run(path, out, resume, quiet, record_layer);
+    return run(path, out, resume, overwrite, quiet, record_layer);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "granular: %s\n", e.what());
     return 2;

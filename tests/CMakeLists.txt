@@ -28,3 +28,9 @@ target_compile_definitions(test_sweep PRIVATE GRANULAR_FIG2_BINARY="$<TARGET_FIL
                            GRANULAR_PANEL_F_BINARY="$<TARGET_FILE:panel_f>")
 add_dependencies(test_sweep fig2 gamma_c panel_f)
 
+# The tests of the granular runner's command line start the executable itself,
+# named here, and need it built first.
+foreach(name test_granular_cli test_kill_resume)
+  target_compile_definitions(${name} PRIVATE GRANULAR_EXECUTABLE="$<TARGET_FILE:granular>")
+  add_dependencies(${name} granular)
+endforeach()

@@ -30,6 +30,15 @@ class TempFolder {
 std::string read_text(const std::filesystem::path& path);
 std::set<std::string> file_names_in(const std::filesystem::path& folder);
 
+// A child process running argv[0] with the arguments argv[1..] (no shell),
+// its stdout and stderr written to the files named (truncated first).
+int spawn(const std::vector<std::string>& argv, const std::filesystem::path& out, const std::filesystem::path& err);
+// Waits for a child: its exit status, or 128 + the signal that ended it, as a shell reports it.
+int wait_for(int pid);
+// spawn, then wait_for.
+int run_process(const std::vector<std::string>& argv, const std::filesystem::path& out,
+                const std::filesystem::path& err);
+
 // A scene of the paper's model with a small box and the given drive.
 Scene small_scene(std::int64_t particles, double box, double gamma, double f_star);
 
