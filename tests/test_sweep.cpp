@@ -151,6 +151,12 @@ TEST(Sweep, RunsAPointRecordsItsRowAndAResumedPointEndsAsAnUninterruptedOne) {
   EXPECT_EQ(row.number(0, "cycles"), 4);
   EXPECT_EQ(row.number(0, "cap"), 4);
   EXPECT_NEAR(row.number(0, "depth"), 2.71, 0.02);
+  // The point's height fields: every dataset names its unit.
+  const H5File fields = H5File::open_read(point_paths(whole, whole.points[0]).fields);
+  EXPECT_EQ(fields.read_attribute<std::string>("/heights", "unit"), "D");
+  EXPECT_EQ(fields.read_attribute<std::string>("/time", "unit"), "sqrt(D/g)");
+  EXPECT_EQ(fields.read_attribute<std::string>("/sample", "unit"), "1");
+  EXPECT_EQ(fields.datasets().size(), 3u);
 
   // The same point in two sessions: 2 cycles, then on to its cap of 4.
   const Sweep split = load_sweep(f.sweep, "paper", f.dir.str("split"));

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/engine/units.hpp"
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
 #include "model/io/provenance.hpp"
@@ -39,9 +40,10 @@ void write_fields(const std::string& path, const std::string& label, const Scene
       heights.insert(heights.end(), k.heights.begin(), k.heights.end());
     }
     const auto n = static_cast<std::size_t>(record.cells_per_side());
-    f.write_dataset<std::int64_t>("/sample", samples, {samples.size()});
-    f.write_dataset<double>("/time", times, {times.size()});
-    f.write_dataset<float>("/heights", heights, {samples.size(), n, n}, {.compress = true, .deflate_level = 6});
+    f.write_dataset<std::int64_t>("/sample", samples, {samples.size()}, {.unit = unit::one});
+    f.write_dataset<double>("/time", times, {times.size()}, {.unit = unit::time});
+    f.write_dataset<float>("/heights", heights, {samples.size(), n, n},
+                           {.compress = true, .deflate_level = 6, .unit = unit::length});
     f.set_attribute("/", "panel", label);
     f.set_attribute("/", "scene", to_toml(scene));
     f.set_attribute("/", "samples_per_cycle", S);
