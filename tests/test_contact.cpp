@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "model/engine/contact.hpp"
@@ -47,6 +48,43 @@ Vec3 contact_velocity(const ContactBody& one, const ContactBody& two, const Vec3
 }
 
 Vec3 tangential(const Vec3& u, const Vec3& n) { return u - u.dot(n) * n; }
+
+// Three draws of f in the order x, y, z. The order in which a function's
+// arguments are evaluated is unspecified, and gcc and clang differ, so
+// Vec3(f(), f(), f()) would give each compiler other cases from the same seed.
+template <class F>
+Vec3 draw3(F&& f) {
+  const double x = f();
+  const double y = f();
+  const double z = f();
+  return Vec3(x, y, z);
+}
+
+// Coulomb's bound |J_t| <= mu J_n as a test can check it on the returned
+// impulse J: |tangential(J, n)| <= mu (J.n) + coulomb_slack(mu, J). The slack is
+// the rounding of the engine's J and of this file's extraction of J_t, not a
+// tolerance of the law. With u = 2^-53, to first order in u, |J_n| <= |J|,
+// |J_t| <= |J| and 1 + beta0 <= 2:
+//  engine (contact.cpp): |jt| <= mu jn (1 + 7.5u) (five roundings from mu jn to
+//    the components of jt, 2.5u in |u_t|); J = fl(jn n + jt) is off by <= 2u|J|;
+//    |n|^2 = 1 +- 7u (n = v/|v|); u_t = u - (u.n) n is orthogonal to n only to
+//    12u |u|, so jt leaks into n by <= 12u |jt| |u| / |u_t| <= 12u (|jt| + 2 m_t
+//    |u_n|) <= 36u |J| (|jt| / |u_t| <= 2 m_t, m_t <= m12, jn >= m12 |u_n|);
+//  extraction J - (J.n) n: it removes jn n only to jn (|n|^2 - 1), 7u|J|; the
+//    2u|J| of J; 5u|J| of its own dot, product and difference; the final
+//    norm 2.5u |J_t| <= 2.5 mu u |J|: together 14u|J| + 10 mu u|J| over mu jn;
+//  J.n differs from the engine's jn by jn (|n|^2 - 1), the leak, the 2u|J| of J
+//    and its own 3u|J|: 48u|J|, which mu multiplies.
+// Sum: (14 + 58 mu) u |J|; rounded up to (16 + 64 mu) u |J| for the second-order
+// terms. When J_n is large beside J_t (a small mu) the 16u|J| dominates: a bound
+// relative to mu J_n alone cannot hold, whatever the compiler (contact 10191 of
+// the wall test: mu = 2e-5, |J_t| over mu J_n by 0.4 u|J|, 2e-12 of mu J_n; it
+// failed the former bound mu J_n (1 + 1e-12) under clang 14, the one compiler
+// that drew it before the draws were sequenced, draw3).
+double coulomb_slack(double mu, const Vec3& impulse) {
+  constexpr double u = std::numeric_limits<double>::epsilon() / 2;
+  return (16.0 + 64.0 * mu) * u * impulse.norm();
+}
 
 ContactLaw law_with(double epsilon, double mu, double beta0) {
   ContactLaw law;
@@ -157,10 +195,11 @@ TEST(ResolveContact, StickingBranchReversesSlipScaledByBeta0) {
   const ContactLaw law = law_with(0.7, 0.5, 0.35);
   for (int i = 0; i < 100; ++i) {
     // Slip (from velocities and spins) small compared with the approach.
-    const Vec3 v1 = -1.0 * n + Vec3(small(rng), small(rng), small(rng));
-    const Vec3 w1(small(rng), small(rng), small(rng)), w2(small(rng), small(rng), small(rng));
+    const auto small3 = [&] { return draw3([&] { return small(rng); }); };
+    const Vec3 v1 = -1.0 * n + small3();
+    const Vec3 w1 = small3(), w2 = small3(), v2 = small3();
     ContactBody one = solid_sphere(1.0, false, v1, w1);
-    ContactBody two = solid_sphere(1.0, false, Vec3(small(rng), small(rng), small(rng)), w2);
+    ContactBody two = solid_sphere(1.0, false, v2, w2);
     const Vec3 ut = tangential(contact_velocity(one, two, n), n);
     const ContactOutcome out = resolve_contact(one, two, n, law);
     ASSERT_TRUE(out.sticking);
@@ -176,12 +215,15 @@ TEST(ResolveContact, UnequalSpheresWithMassByVolumeUseGeneralTangentialMass) {
   int sticking = 0, sliding = 0;
   for (int i = 0; i < 2000; ++i) {
     const double d1 = 1.01, d2 = 0.99;
-    const Vec3 n = Vec3(vel(rng), vel(rng), vel(rng)).normalized();
+    const auto vel3 = [&] { return draw3([&] { return vel(rng); }); };
+    const Vec3 n = vel3().normalized();
     const double slip_scale = std::pow(10.0, 2.0 * vel(rng));  // 0.01 .. 100
-    ContactBody one = solid_sphere(d1, true, -n + slip_scale * Vec3(vel(rng), vel(rng), vel(rng)),
-                                   Vec3(vel(rng), vel(rng), vel(rng)));
-    ContactBody two = solid_sphere(d2, true, Vec3(vel(rng), vel(rng), vel(rng)) * 0.1,
-                                   Vec3(vel(rng), vel(rng), vel(rng)));
+    const Vec3 v1 = -n + slip_scale * vel3();
+    const Vec3 w1 = vel3();
+    const Vec3 v2 = vel3() * 0.1;
+    const Vec3 w2 = vel3();
+    ContactBody one = solid_sphere(d1, true, v1, w1);
+    ContactBody two = solid_sphere(d2, true, v2, w2);
     const Vec3 u = contact_velocity(one, two, n);
     if (u.dot(n) >= 0.0) continue;
     const Vec3 ut = tangential(u, n);
@@ -280,12 +322,13 @@ struct RandomContact {
 
 RandomContact random_contact(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
-  const auto vec = [&](double s) { return Vec3(s * sym(rng), s * sym(rng), s * sym(rng)); };
+  const auto vec = [&](double s) { return Vec3(s * draw3([&] { return sym(rng); })); };
   RandomContact c;
   const bool by_volume = unit(rng) < 0.5;
   const double d1 = 0.99 + 0.02 * unit(rng), d2 = 0.99 + 0.02 * unit(rng);
-  c.one = solid_sphere(d1, by_volume, vec(2.0), vec(5.0));
-  c.two = solid_sphere(d2, by_volume, vec(2.0), vec(5.0));
+  const Vec3 v1 = vec(2.0), w1 = vec(5.0), v2 = vec(2.0), w2 = vec(5.0);
+  c.one = solid_sphere(d1, by_volume, v1, w1);
+  c.two = solid_sphere(d2, by_volume, v2, w2);
   Vec3 n;
   do n = vec(1.0);
   while (n.norm() < 0.1 || n.norm() > 1.0);
@@ -349,9 +392,10 @@ TEST(ResolveContact, RandomContactsConserveMomentaNeverGainEnergyAndObeyCoulomb)
     worst_p = std::max(worst_p, dp);
     worst_l = std::max(worst_l, dl);
     worst_e = std::max(worst_e, de);
-    worst_coulomb = std::max(worst_coulomb, dc / std::max(jn, 1e-300));
+    worst_coulomb = std::max(worst_coulomb, dc / coulomb_slack(c.law.mu, out.impulse));
     worst_un = std::max(worst_un, dun / u_scale);
-    const bool ok = dp <= 1e-12 && dl <= 1e-12 && de <= 1e-12 && dc <= 1e-12 * jn && dun <= 1e-12 * u_scale &&
+    const bool ok = dp <= 1e-12 && dl <= 1e-12 && de <= 1e-12 && dc <= coulomb_slack(c.law.mu, out.impulse) &&
+                    dun <= 1e-12 * u_scale &&
                     std::abs(out.restitution - e) <= 1e-12 && jn >= 0.0;
     if (!ok) {
       ++failures;
@@ -363,13 +407,14 @@ TEST(ResolveContact, RandomContactsConserveMomentaNeverGainEnergyAndObeyCoulomb)
     }
   }
   std::printf("worst relative errors: momentum %.2e, angular momentum %.2e, energy gain %.2e, "
-              "Coulomb excess %.2e, u_n' %.2e\n",
+              "Coulomb excess %.2f of its slack, u_n' %.2e\n",
               worst_p, worst_l, worst_e, worst_coulomb, worst_un);
 }
 
 TEST(ResolveContact, RandomWallAndPlateContactsNeverGainEnergyInTheWallFrame) {
   std::mt19937_64 rng(987654321);
   std::uniform_real_distribution<double> sym(-1.0, 1.0);
+  double worst_coulomb = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < 20000; ++i) {
     RandomContact c = random_contact(rng);
     const Vec3 vw(0.0, 0.0, 2.0 * sym(rng));  // the plate moves vertically; vw = 0 for side walls
@@ -389,11 +434,15 @@ TEST(ResolveContact, RandomWallAndPlateContactsNeverGainEnergyInTheWallFrame) {
     ASSERT_EQ(w.velocity, w0);
     ASSERT_EQ(w.spin, Vec3::Zero());
     EXPECT_LE(kinetic_energy(ball_rel), k0 * (1.0 + 1e-12)) << "contact " << i;
-    const double jn = out.impulse.dot(n);
-    EXPECT_LE(tangential(out.impulse, n).norm(), c.law.mu * jn * (1.0 + 1e-12)) << "contact " << i;
+    const double jn = out.impulse.dot(n), jt = tangential(out.impulse, n).norm();
+    const double slack = coulomb_slack(c.law.mu, out.impulse);
+    worst_coulomb = std::max(worst_coulomb, (jt - c.law.mu * jn) / slack);
+    EXPECT_LE(jt, c.law.mu * jn + slack) << "contact " << i << ": mu " << c.law.mu << ", J_n " << jn << ", |J| "
+                                         << out.impulse.norm();
     const double u_scale = (ball.velocity - w.velocity).norm() + u.norm() + ball.radius * ball.spin.norm();
     EXPECT_NEAR(contact_velocity(ball, w, n).dot(n), -e * u.dot(n), 1e-12 * u_scale) << "contact " << i;
   }
+  std::printf("worst Coulomb excess %.2f of its slack\n", worst_coulomb);
 }
 
 // A grazing sliding contact (|u_n| << |u_t|): the sliding impulse must be
@@ -408,7 +457,8 @@ TEST(ResolveContact, GrazingSlidingContactKeepsTangentialImpulseAtMuTimesNormal)
   const ContactOutcome out = resolve_contact(ball, plate, n, law);
   ASSERT_FALSE(out.sticking);
   const double jn = out.impulse.dot(n), jt = tangential(out.impulse, n).norm();
-  EXPECT_LE(jt, law.mu * jn * (1.0 + 1e-12)) << "relative excess " << (jt - law.mu * jn) / (law.mu * jn);
+  EXPECT_LE(jt, law.mu * jn + coulomb_slack(law.mu, out.impulse))
+      << "relative excess " << (jt - law.mu * jn) / (law.mu * jn);
 }
 
 // ----------------------------------------------------------- regularisations
