@@ -97,10 +97,22 @@ int failure_count() {
   return ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count();
 }
 
+// Draws are made one statement at a time: the order in which a function's
+// arguments or an operator's operands are evaluated is unspecified, and gcc and
+// clang differ, so Vec3(f(), f(), f()) or f() * g() would give each compiler
+// other cases from the same seed.
+template <class F>
+Vec3 draw3(F&& f) {
+  const double x = f();
+  const double y = f();
+  const double z = f();
+  return Vec3(x, y, z);
+}
+
 Vec3 random_unit(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
   Vec3 v;
-  do v = Vec3(g(rng), g(rng), g(rng));
+  do v = draw3([&] { return g(rng); });
   while (v.norm() < 1e-3);
   return v.normalized();
 }
@@ -132,17 +144,48 @@ TEST(PredictPair, OverlappingPairCollidesAtOnceIfApproachingElseNever) {
   EXPECT_EQ(predict_pair(Vec3(0, 0, 1), Vec3(0, 0.5, -1), 1.0), 0.0);
 }
 
+// Never late, in the sense the engine relies on. A late prediction shows as an
+// overlap at the predicted time. The engine absorbs an overlap of round-off
+// size: a pair found inside each other collides at once if approaching and is
+// left alone if separating (pair_prediction.hpp), a pair event is applied at its
+// time whatever the gap, and the hard-case tests allow 1e-9 D. So the contract is
+// on the gap g(tau) = |dr + dv tau|^2 - sigma^2 at the predicted tau: g(tau) >= -E,
+// E the rounding of predict_pair's own arithmetic. A bound on the time itself
+// cannot be promised: near a graze g'(tau) = -2 sqrt(b^2 - |dv|^2 c) -> 0, and a
+// gap error E moves the root by E / |g'(tau)|, any number of ulps of tau (pair
+// 3965 of this loop: 1.6e-14 of its time late, at g' = -0.03, with an overlap
+// of 8e-16 D; it failed the former bound of 1e-14 of the time under clang 14,
+// the one compiler that drew it before the draws were sequenced, draw3).
+// E, with u = 2^-53, to first order in u. predict_pair's tau is the exact first
+// root of a nearby quadratic c' + 2 b' t + a t^2 times (1 + theta):
+//   |c' - c| <= 3u |dr|^2 + u sigma^2 + u |c| <= 4u |dr|^2 + 2u sigma^2;
+//   |b' - b| <= 3u |dr||dv| (a dot product of three terms);
+//   a = |dv|^2 (1 +- 3u) - Delta / c', Delta <= 3u b^2 the discriminant's
+//     rounding written into the t^2 coefficient, which at t = tau <= c / |b|
+//     shifts the quadratic by <= 3u |b| tau;
+//   |theta| <= 3u (square root, sum, quotient), which by convexity lowers the
+//     quadratic by <= |g'(tau)| 3u tau <= 6u |b| tau.
+// So -g(tau) <= u (4 |dr|^2 + 2 sigma^2 + 15 |dr||dv| tau + 3 |dv|^2 tau^2)
+// <= 8u S, S = (|dr| + |dv| tau)^2 + sigma^2, the factor 8 leaving room for the
+// second-order terms and this test's long-double g (error ~2^-64 S). As a depth,
+// -g / (|dr + dv tau| + sigma) ~ -g / (2 sigma): 2e-14 D for pair 3965.
 TEST(PredictPair, AgreesWithBruteForceOnRandomPairsAndIsNeverLate) {
   std::mt19937_64 rng(31415);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  constexpr double u = std::numeric_limits<double>::epsilon() / 2;
   int hits = 0, misses = 0;
-  double worst_error = 0, worst_late = -inf;
+  double worst_error = 0, worst_late = -inf, worst_overlap = -inf;
   for (int i = 0; i < 10000; ++i) {
     const double sigma = 0.5 * ((0.99 + 0.02 * unit(rng)) + (0.99 + 0.02 * unit(rng)));
     // Half aimed roughly at each other (many hits), half random directions.
-    const Vec3 dr = sigma * (1.0 + 1e-6 + 4.0 * unit(rng)) * random_unit(rng);
-    Vec3 dv = 2.0 * unit(rng) * random_unit(rng);
-    if (i % 2 == 0) dv = -dr.normalized() * (0.1 + 2.0 * unit(rng)) + 0.7 * unit(rng) * random_unit(rng);
+    const double distance = sigma * (1.0 + 1e-6 + 4.0 * unit(rng));
+    const Vec3 dr = distance * random_unit(rng);
+    const double speed = 2.0 * unit(rng);
+    Vec3 dv = speed * random_unit(rng);
+    if (i % 2 == 0) {
+      const double approach = 0.1 + 2.0 * unit(rng), scatter = 0.7 * unit(rng);
+      dv = -dr.normalized() * approach + scatter * random_unit(rng);
+    }
     const double tau = predict_pair(dr, dv, sigma);
 
     const ld b = ld(dr.x()) * dv.x() + ld(dr.y()) * dv.y() + ld(dr.z()) * dv.z();
@@ -164,11 +207,17 @@ TEST(PredictPair, AgreesWithBruteForceOnRandomPairsAndIsNeverLate) {
     worst_error = std::max(worst_error, err);
     worst_late = std::max(worst_late, (tau - double(truth.time)) / std::max(1.0, double(truth.time)));
     EXPECT_LE(err, 1e-9) << "pair " << i;
-    // Never later than the true first contact, to a few ulps of the time.
-    EXPECT_LE(tau, double(truth.time) + 1e-14 * std::max(1.0, double(truth.time))) << "pair " << i;
+    // Never late: the overlap at tau is within the rounding of the prediction (above).
+    const double reach = dr.norm() + dv.norm() * tau;
+    const double bound = 8.0 * u * (reach * reach + sigma * sigma);
+    const ld gap = f(tau);
+    worst_overlap = std::max(worst_overlap, double(-gap) / bound);
+    EXPECT_GE(gap, -bound) << "pair " << i << ": tau " << tau << ", first root " << double(truth.time)
+                           << ", g'(root) " << double(2 * (b + v2 * truth.time));
   }
-  std::printf("pairs: %d hits, %d misses, worst |dt| %.2e, worst lateness (relative) %.2e\n", hits, misses,
-              worst_error, worst_late);
+  std::printf("pairs: %d hits, %d misses, worst |dt| %.2e, worst lateness (relative) %.2e, "
+              "worst overlap %.2f of its bound\n",
+              hits, misses, worst_error, worst_late, worst_overlap);
   EXPECT_GT(hits, 3000);
   EXPECT_GT(misses, 1000);
 }
@@ -283,7 +332,8 @@ PlateState random_plate_state_once(std::mt19937_64& rng, PlateCase kind) {
     case PlateCase::late_resting: {
       // Just above the plate, moving relative to it at 1e-9 .. 1e-6 either way.
       s.z = plate_z + s.radius + log_uniform(rng, 1e-13, 1e-8);
-      s.vz = plate_v + (unit(rng) < 0.5 ? -1.0 : 1.0) * log_uniform(rng, 1e-9, 1e-6);
+      const double sign = unit(rng) < 0.5 ? -1.0 : 1.0;
+      s.vz = plate_v + sign * log_uniform(rng, 1e-9, 1e-6);
       break;
     }
     case PlateCase::grazing: {
@@ -489,7 +539,8 @@ TEST(PredictPlate, StartingAHairInsideAndLeavingIsNeitherRecollidedNorLetDeeper)
   for (int i = 0; i < 2000 && failures < 10; ++i) {
     PlateState s;
     s.radius = 0.495 + 0.01 * unit(rng);
-    s.drive = PlateDrive::from_gamma_frequency(8.0 * unit(rng), 0.05 + 0.95 * unit(rng));
+    const double gamma = 8.0 * unit(rng), frequency = 0.05 + 0.95 * unit(rng);
+    s.drive = PlateDrive::from_gamma_frequency(gamma, frequency);
     s.t0 = i % 2 == 0 ? 200.0 * unit(rng) : 1e3 + 1.9e4 * unit(rng);  // early, and as late as a paper run
     const double h0 = -log_uniform(rng, 1e-15, 1e-12);
     const double rate = log_uniform(rng, 1e-9, 1.0);
@@ -541,7 +592,8 @@ TEST(PredictPlate, AHopLowerThanItsStartDepthTouchesWhereItTurnsBack) {
   for (int i = 0; i < 400; ++i) {
     PlateState s;
     s.radius = 0.5;
-    s.drive = PlateDrive::from_gamma_frequency(8.0 * unit(rng), 0.05 + 0.95 * unit(rng));
+    const double gamma = 8.0 * unit(rng), frequency = 0.05 + 0.95 * unit(rng);
+    s.drive = PlateDrive::from_gamma_frequency(gamma, frequency);
     s.t0 = 200.0 * unit(rng);
     const double h0 = -log_uniform(rng, 1e-11, 1e-9);
     s.z = s.drive.height(s.t0) + s.radius + h0;
@@ -571,7 +623,8 @@ TEST(PredictPlate, AHopLowerThanItsStartDepthTouchesWhereItTurnsBack) {
 // A drive of Gamma in [0.5, 8], f in [0.05, 1] sqrt(g/D).
 PlateDrive random_drive(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  return PlateDrive::from_gamma_frequency(0.5 + 7.5 * unit(rng), 0.05 + 0.95 * unit(rng));
+  const double gamma = 0.5 + 7.5 * unit(rng), frequency = 0.05 + 0.95 * unit(rng);
+  return PlateDrive::from_gamma_frequency(gamma, frequency);
 }
 
 TEST(PlateReach, BoundsThePlateOverEveryIntervalAndNeverExceedsTheAmplitude) {
@@ -581,7 +634,8 @@ TEST(PlateReach, BoundsThePlateOverEveryIntervalAndNeverExceedsTheAmplitude) {
   for (int i = 0; i < 2000; ++i) {
     const PlateDrive drive = random_drive(rng);
     PlateReach reach(drive);
-    const double t = 2e4 * unit(rng) * unit(rng);  // early and late in a run
+    const double t_scale = 2e4 * unit(rng);
+    const double t = t_scale * unit(rng);  // early and late in a run
     const double horizon = i % 10 == 0 ? 0.0 : log_uniform(rng, 1e-8, drive.period());
     const double top = reach.highest(t, horizon);
     ASSERT_LE(top, drive.amplitude) << "state " << i;
@@ -638,8 +692,10 @@ TEST(PredictPlate, AReachBoundChangesNoPredictionOnlyWhetherTheStepsRun) {
   for (int i = 0; i < count; ++i) {
     const PlateDrive drive = random_drive(rng);
     PlateReach reach(drive);
-    const double t0 = 2e4 * unit(rng) * unit(rng), radius = 0.495 + 0.01 * unit(rng);
-    const double z = drive.amplitude * (2.0 * unit(rng) - 1.0) + radius + 0.3 * unit(rng) * unit(rng);
+    const double t_scale = 2e4 * unit(rng);
+    const double t0 = t_scale * unit(rng), radius = 0.495 + 0.01 * unit(rng);
+    const double z0 = drive.amplitude * (2.0 * unit(rng) - 1.0) + radius, lift = 0.3 * unit(rng);
+    const double z = z0 + lift * unit(rng);
     if (z - radius < drive.height(t0)) continue;  // only states that start above the plate
     const double vz = 2.0 * unit(rng) - 1.0;
     const double horizon = log_uniform(rng, 1e-6, 1.0);
@@ -698,8 +754,9 @@ TEST(CellGrid, NextCrossingAgreesWithBruteForce) {
     const double y_lo = cy == 0 ? -inf : y0, y_hi = cy == g.n_xy - 1 ? inf : y0 + g.side_xy;
     const double z_lo = cz == 0 ? -inf : z0, z_hi = cz == g.n_z - 1 ? inf : z0 + g.side_z;
     const double z_extent = cz == g.n_z - 1 ? 5.0 : g.side_z;
-    const Vec3 r(x0 + g.side_xy * unit(rng), y0 + g.side_xy * unit(rng), z0 + z_extent * unit(rng));
-    Vec3 v(-3.0 + 6.0 * unit(rng), -3.0 + 6.0 * unit(rng), -3.0 + 6.0 * unit(rng));
+    const double rx = x0 + g.side_xy * unit(rng), ry = y0 + g.side_xy * unit(rng);
+    const Vec3 r(rx, ry, z0 + z_extent * unit(rng));
+    Vec3 v = draw3([&] { return -3.0 + 6.0 * unit(rng); });
     if (unit(rng) < 0.15) v.x() = 0.0;
     if (unit(rng) < 0.15) v.y() = 0.0;
     if (unit(rng) < 0.05) v.z() = 0.0;
@@ -755,7 +812,8 @@ TEST(CellGrid, EverySphereWithinContactRangeIsAmongTheVisitedNeighbours) {
     const double z = u < 0.8 ? g.z_floor + (g.z_ceiling - g.z_floor) * unit(rng)
                    : u < 0.9 ? g.z_ceiling + 40.0 * unit(rng)
                              : g.z_floor + 0.5 * unit(rng);
-    return Vec3(g.box * unit(rng), g.box * unit(rng), z);
+    const double x = g.box * unit(rng), y = g.box * unit(rng);
+    return Vec3(x, y, z);
   };
   std::vector<Vec3> r(n);
   std::vector<std::int32_t> cell(n, -1);
