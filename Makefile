@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test test-slow bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps test test-slow test-clang test-sanitize bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -33,6 +33,31 @@ test-slurm: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target fig2
 	BUILD=$(BUILD) tests/slurm/run-slurm-test
+
+# The default suite built with clang, in its own folder: the tests must hold
+# under either compiler (their bounds are derived from the arithmetic, not from
+# one compiler's rounding). Builds the test executables only (target all_tests).
+CLANG := -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+define build-tests
+	@cmake -S . -B $(1) $(2) > $(1).configure.log 2>&1 || (cat $(1).configure.log; exit 1)
+	@cmake --build $(1) -j $(JOBS) --target all_tests
+endef
+test-clang: deps
+	$(call build-tests,build-clang,-DCMAKE_BUILD_TYPE=Release $(CLANG))
+	cd build-clang && ctest -L fast --output-on-failure -j $(JOBS) --timeout 900
+
+# AddressSanitizer and UndefinedBehaviorSanitizer (clang, -O1 -g; any undefined
+# behaviour stops the test) on the tests labelled "sanitize": the default suite
+# less the few that run large scenes (tests/CMakeLists.txt names them and why).
+# The build type "Sanitize" carries the flags, so no -O3 or -DNDEBUG is added.
+SANITIZE := -O1 -g -fno-omit-frame-pointer -fsanitize=address -fsanitize=undefined -fno-sanitize-recover=undefined
+SANITIZE_CMAKE := -DCMAKE_BUILD_TYPE=Sanitize $(CLANG) "-DCMAKE_C_FLAGS_SANITIZE=$(SANITIZE)" \
+  "-DCMAKE_CXX_FLAGS_SANITIZE=$(SANITIZE)" "-DCMAKE_EXE_LINKER_FLAGS_SANITIZE=$(SANITIZE)" \
+  "-DCMAKE_SHARED_LINKER_FLAGS_SANITIZE=$(SANITIZE)"
+test-sanitize: deps
+	$(call build-tests,build-asan,$(SANITIZE_CMAKE))
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest -L sanitize --output-on-failure -j $(JOBS) --timeout 1800
 
 # Figure 1: each panel runs until settled (experiments/fig1.cpp), JOBS at a
 # time, then the table and the figure.

@@ -11,14 +11,32 @@ target_link_libraries(test_support PUBLIC granular_model GTest::gtest)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The sanitizer build (make test-sanitize) runs the tests labelled "sanitize":
+# the default suite but for these executables, which run large scenes (a
+# Figure 1 scene at full size, a settled bed of 5000 spheres for 100 time units,
+# the Figure 1 pipeline over tens of cycles). Under the sanitizers at -O1 they
+# take 15 minutes (the full-size scene), 9 (the two Figure 1 regressions) and
+# more than 12 (the settled bed, stopped there) on the 2-core machine, beyond
+# CI's budget (README.md, "Tests"); the engine's paths they take are those the
+# small scenes of the other tests take.
+set(not_sanitized test_full_size_smoke test_settled_bed test_fig1_regression)
+
+# `cmake --build DIR --target all_tests` builds the test executables alone.
+add_custom_target(all_tests)
+
 foreach(src IN LISTS test_sources slow_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE test_support GTest::gtest_main)
+  add_dependencies(all_tests ${name})
   if(src IN_LIST slow_sources)
     gtest_discover_tests(${name} PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
-  else()
+  elseif(name IN_LIST not_sanitized)
     gtest_discover_tests(${name} PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
+  else()
+    # LABELS twice: gtest_discover_tests flattens a list-valued property (CMake
+    # issue 17812), and CTest adds the labels of repeated LABELS up.
+    gtest_discover_tests(${name} PROPERTIES LABELS fast LABELS sanitize DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
 
