@@ -56,6 +56,7 @@ int verdict(const Sweep& sweep) {
     std::vector<double> values, window_spreads;
   };
   std::map<double, std::map<double, Acc>> by_depth;
+  std::map<double, std::pair<int, int>> flat_of;  // per depth: flat points, recorded points
   int not_settled = 0, unpatterned = 0, too_long = 0, disordered = 0;
   double core_hours = 0.0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
@@ -66,7 +67,10 @@ int verdict(const Sweep& sweep) {
       continue;
     }
     const std::string pattern = t.cell(r, "pattern");
+    auto& [flat, recorded_here] = flat_of[std::round(t.number(r, "depth") * 100.0) / 100.0];
+    ++recorded_here;
     if (pattern == "flat") {
+      ++flat;
       ++unpatterned;
       continue;
     }
@@ -119,6 +123,15 @@ int verdict(const Sweep& sweep) {
   std::ostringstream verdicts;
   verdicts << "# the statements of Figure 2 and their verdicts (experiments/fig2.cpp); cost in core-hours\n"
            << "statement,paper,ours,uncertainty,tolerance,verdict,points,cost_core_hours\n";
+
+  // The paper's Figure 2 has a wavelength at every f* of both depths: a flat point contradicts it.
+  for (const auto& [depth, counts] : flat_of) {
+    const auto [flat, recorded_here] = counts;
+    std::printf("N = %.2f: %d of %d recorded points flat\n", depth, flat, recorded_here);
+    verdicts << "a pattern at every f* at N = " << depth << ",yes," << flat << " of " << recorded_here
+             << " recorded points flat,,none," << (flat ? "differs" : "agrees") << ',' << recorded_here << ','
+             << core_hours << '\n';
+  }
 
   // Collapse: the f* run at both depths.
   std::string collapse = "not yet decided";
