@@ -14,12 +14,13 @@ target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SO
 # The sanitizer build (make test-sanitize) runs the tests labelled "sanitize":
 # the default suite but for these executables, which run large scenes (a
 # Figure 1 scene at full size, a settled bed of 5000 spheres for 100 time units,
-# the Figure 1 pipeline over tens of cycles). Under the sanitizers at -O1 they
-# take 15 minutes (the full-size scene), 9 (the two Figure 1 regressions) and
-# more than 12 (the settled bed, stopped there) on the 2-core machine, beyond
-# CI's budget (README.md, "Tests"); the engine's paths they take are those the
-# small scenes of the other tests take.
-set(not_sanitized test_full_size_smoke test_settled_bed test_fig1_regression)
+# the Figure 1 pipeline over tens of cycles) or whole quick presets of the
+# sweep drivers. Under the sanitizers at -O1 they take 15 minutes (the full-size
+# scene), 9 (the two Figure 1 regressions), more than 12 (the settled bed,
+# stopped there) and 2 (test_sweep) on the 2-core machine, and CI's budget of
+# 30 minutes (README.md, "Tests") holds only without them; the engine's paths
+# they take are those the small scenes of the other tests take.
+set(not_sanitized test_full_size_smoke test_settled_bed test_fig1_regression test_sweep)
 
 # `cmake --build DIR --target all_tests` builds the test executables alone.
 add_custom_target(all_tests)
