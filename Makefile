@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test test-slow test-clang test-sanitize bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps test test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -58,6 +58,14 @@ test-sanitize: deps
 	$(call build-tests,build-asan,$(SANITIZE_CMAKE))
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest -L sanitize --output-on-failure -j $(JOBS) --timeout 1800
+
+# Whether the gcc and the clang builds agree in distribution (their bits do
+# not): three seeds of a short scene with each, collisions per sphere per cycle
+# and the pattern contrast against the spread of seeds (scripts/compare-compilers,
+# two minutes of runs after the builds). Writes data/compilers/summary.txt.
+compare-compilers: build
+	@$(MAKE) --no-print-directory build BUILD=build-clang CMAKE_FLAGS="-DCMAKE_BUILD_TYPE=Release $(CLANG)"
+	scripts/compare-compilers $(BUILD) build-clang
 
 # Figure 1: each panel runs until settled (experiments/fig1.cpp), JOBS at a
 # time, then the table and the figure.
