@@ -39,6 +39,17 @@ int wait_for(int pid);
 int run_process(const std::vector<std::string>& argv, const std::filesystem::path& out,
                 const std::filesystem::path& err);
 
+// Three draws of f in the order x, y, z, one statement each. The order in which
+// a function's arguments are evaluated is unspecified, and gcc and clang differ,
+// so Vec3(f(), f(), f()) would give each compiler other cases from the same seed.
+template <class F>
+Vec3 draw3(F&& f) {
+  const double x = f();
+  const double y = f();
+  const double z = f();
+  return Vec3(x, y, z);
+}
+
 // A scene of the paper's model with a small box and the given drive.
 Scene small_scene(std::int64_t particles, double box, double gamma, double f_star);
 

@@ -16,6 +16,7 @@
 
 #include "model/engine/contact.hpp"
 #include "model/engine/restitution.hpp"
+#include "support.hpp"
 
 namespace granular {
 namespace {
@@ -49,16 +50,7 @@ Vec3 contact_velocity(const ContactBody& one, const ContactBody& two, const Vec3
 
 Vec3 tangential(const Vec3& u, const Vec3& n) { return u - u.dot(n) * n; }
 
-// Three draws of f in the order x, y, z. The order in which a function's
-// arguments are evaluated is unspecified, and gcc and clang differ, so
-// Vec3(f(), f(), f()) would give each compiler other cases from the same seed.
-template <class F>
-Vec3 draw3(F&& f) {
-  const double x = f();
-  const double y = f();
-  const double z = f();
-  return Vec3(x, y, z);
-}
+using granular::testing::draw3;
 
 // Coulomb's bound |J_t| <= mu J_n as a test can check it on the returned
 // impulse J: |tangential(J, n)| <= mu (J.n) + coulomb_slack(mu, J). The slack is

@@ -28,6 +28,7 @@
 #include "model/engine/plate_reach.hpp"
 #include "model/engine/units.hpp"
 #include "model/engine/wall_prediction.hpp"
+#include "support.hpp"
 
 namespace granular {
 namespace {
@@ -97,17 +98,9 @@ int failure_count() {
   return ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count();
 }
 
-// Draws are made one statement at a time: the order in which a function's
-// arguments or an operator's operands are evaluated is unspecified, and gcc and
-// clang differ, so Vec3(f(), f(), f()) or f() * g() would give each compiler
-// other cases from the same seed.
-template <class F>
-Vec3 draw3(F&& f) {
-  const double x = f();
-  const double y = f();
-  const double z = f();
-  return Vec3(x, y, z);
-}
+// Draws are made one statement at a time (support.hpp, draw3): f() * g() would
+// leave the order of the two draws to the compiler.
+using granular::testing::draw3;
 
 Vec3 random_unit(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
