@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.20)
-project(granular_layer VERSION 0.1 LANGUAGES C CXX)
+# The version lives in VERSION alone (CITATION.cff repeats it; the test
+# citation_version checks that the two agree).
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" granular_version)
+string(STRIP "${granular_version}" granular_version)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION")
+project(granular_layer VERSION ${granular_version} LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
