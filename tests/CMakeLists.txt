@@ -53,3 +53,6 @@ foreach(name test_granular_cli test_kill_resume)
   target_compile_definitions(${name} PRIVATE GRANULAR_EXECUTABLE="$<TARGET_FILE:granular>")
   add_dependencies(${name} granular)
 endforeach()
+
+add_test(NAME citation_version COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_version.cmake)
+set_tests_properties(citation_version PROPERTIES LABELS "fast;sanitize")
