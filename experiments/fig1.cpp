@@ -17,7 +17,7 @@
 // same depth) and writes data/quick/fig1/; shallow reads configs/shallow/ (the
 // same Gamma and f* at N = 2.71 in L = 50 D, the paper's scaling at an eighth of
 // the spheres) and writes data/shallow/fig1/. A scene file's run.cycles is the
-// panel's cycle cap. Outputs per panel (README.md, "Figure 1"):
+// panel's cycle cap. Outputs per panel (docs/figures.md, "Figure 1"):
 //   runs/PANEL/          the run folder: checkpoint.h5 (with the layer record), cycles.csv,
 //                        snapshot.h5 + snapshot.xdmf (the spheres at the end of the latest chunk, for ParaView)
 //   panel_PANEL.h5       height fields of the last cycles at the 32 field phases (deflate)

@@ -7,7 +7,7 @@
 // Presets: paper reads data/fig1/ and writes data/fig4/; quick reads
 // data/quick/fig1/ and writes data/quick/fig4/ (--from, --out override them).
 // Collisions and apogees by the rule of model/observe/layer_flight.hpp (defaults),
-// over the whole trace of each panel (its last 8 cycles). Outputs (README.md,
+// over the whole trace of each panel (its last 8 cycles). Outputs (docs/figures.md,
 // "Figure 4: the layer's flights, t_d and t_g"):
 //   trace_a.dat    panel (a), f/2: the last 2 whole cycles; trace_g.dat panel (g), f/4: the last 4
 //                  columns t_over_T (from the segment's start, a cycle boundary), time (sqrt(D/g)),

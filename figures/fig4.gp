@@ -3,7 +3,7 @@
 #
 #   gnuplot -e "data='data/fig4'; out='figures/fig4'" figures/fig4.gp
 #
-# Reads, as written by experiments/fig4 (README.md, "Figure 4: the layer's flights, t_d and t_g"):
+# Reads, as written by experiments/fig4 (docs/figures.md, "Figure 4: the layer's flights, t_d and t_g"):
 #   trace_a.dat, trace_g.dat      t/T (from a cycle boundary), time, plate_height, layer_bottom (D), ...
 #   flights_a.dat, flights_g.dat  per flight: collision t/T and height, apogee t/T and height, next collision
 #   tgtd.csv                      the measured t_d/T, t_g/T (means and standard deviations over the trace),

@@ -1,5 +1,5 @@
 # The model library, in four parts, each a target that depends only on those
-# above it in this file (README.md, "Layout"):
+# above it in this file (docs/layout.md):
 #   engine   the physics and the event loop: particles, flight, drive, contact,
 #            predictions, cell grid, scheduler, scene parameters, simulation
 #   io       files: atomic writes, HDF5, CSV, provenance (commit, machine)

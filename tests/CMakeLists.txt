@@ -18,7 +18,7 @@ target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SO
 # sweep drivers. Under the sanitizers at -O1 they take 15 minutes (the full-size
 # scene), 9 (the two Figure 1 regressions), more than 12 (the settled bed,
 # stopped there) and 2 (test_sweep) on the 2-core machine, and CI's budget of
-# 30 minutes (README.md, "Tests") holds only without them; the engine's paths
+# 30 minutes (docs/testing.md) holds only without them; the engine's paths
 # they take are those the small scenes of the other tests take.
 set(not_sanitized test_full_size_smoke test_settled_bed test_fig1_regression test_sweep)
 

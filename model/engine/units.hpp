@@ -6,7 +6,7 @@
 //   velocity  in sqrt(g D),
 //   mass      in the mass of one sphere of diameter D (equal-mass default).
 // The vertical axis is z; gravity points to -z. Every output column and dataset
-// names its unit in these terms (README.md, "Units").
+// names its unit in these terms (docs/model.md, "Units").
 
 namespace granular {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Where a number came from: the commit the code was built from and the machine
-// class it ran on, written beside every summary (README.md, "Provenance").
+// class it ran on, written beside every summary (docs/figures.md, "Provenance").
 #include <string>
 
 namespace granular {

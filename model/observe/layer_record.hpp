@@ -1,6 +1,6 @@
 #pragma once
 // What is recorded of the layer while a scene runs: the time series behind
-// Figures 1 and 4 (README.md, "Layer record"). A LayerRecord is an Observer of
+// Figures 1 and 4 (docs/scenes.md, "Layer record"). A LayerRecord is an Observer of
 // run_scene (run.hpp), written into every checkpoint file (group /layer), so
 // that it always ends at the checkpoint's sample and an interrupted and resumed
 // run records exactly what an uninterrupted one does.
@@ -57,7 +57,7 @@ class LayerRecord {
   // The Observer of run_scene.
   void observe(const Simulation& sim, std::int64_t sample, double t);
 
-  // Writes the whole record under group (README.md, "Layer record").
+  // Writes the whole record under group (docs/scenes.md, "Layer record").
   void write(H5File& file, const std::string& group = "/layer") const;
   // Reads a record written by write() with the same layout. Throws
   // std::runtime_error if the layout differs or the record does not end at

@@ -1,7 +1,7 @@
 #pragma once
 // The layer's state cycle by cycle, and the rule that says it has settled.
-// Pure functions of a LayerRecord (layer_record.hpp); README.md, "When a scene
-// has settled", states the rule for users.
+// Pure functions of a LayerRecord (layer_record.hpp); docs/figures.md, "When a
+// scene has settled", states the rule for users.
 //
 // Cycle k holds the samples k S + 1 .. (k + 1) S (S samples per cycle), so it
 // ends at t = (k + 1) T. Of its field phases, the strongest is the one of

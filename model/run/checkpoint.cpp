@@ -87,7 +87,7 @@ std::string number(double x) {
 }
 
 // What every sphere of a restored state must satisfy before the simulation is
-// built from it (README.md, "Checkpoints"): finite values, a radius in the
+// built from it (docs/scenes.md, "The runner"): finite values, a radius in the
 // scene's spread and the mass law's inverse mass and inertia, a place inside
 // the container, a plausible speed, a stamp not after the checkpoint's time,
 // pending events not before it and naming spheres that exist, ids a permutation.

@@ -1,7 +1,7 @@
 #pragma once
 // Checkpoints: the complete state of a run in one HDF5 file, so that a resumed
-// run continues bit for bit as the uninterrupted one would (README.md,
-// "Checkpoints"). It holds the canonical scene text (a resume under another
+// run continues bit for bit as the uninterrupted one would (docs/scenes.md,
+// "The runner"). It holds the canonical scene text (a resume under another
 // scene is refused), every sphere's delayed state, its pending event, the event
 // counters and diagnostics, and the caller's run record (cycle log rows); every
 // dataset names its unit (attribute "unit", units.hpp).

@@ -8,7 +8,7 @@
 // point stops at exactly the cycle an uninterrupted one does. The layer record
 // (layer_record.hpp) lives in the checkpoint, so the two always agree.
 //
-// Run folder (README.md, "Runner outputs"): checkpoint.h5 (with /layer),
+// Run folder (docs/scenes.md, "The runner"): checkpoint.h5 (with /layer),
 // cycles.csv, scene.toml, lock, and snapshot.h5 + snapshot.xdmf (the spheres at
 // the end of the latest chunk, for ParaView).
 #include <cstdint>

@@ -10,7 +10,7 @@
 // next_sample the sample not yet reached), and a resume from it ends in the
 // same bits as the uninterrupted run.
 //
-// Outputs in the run folder (README.md, "Runner outputs"):
+// Outputs in the run folder (docs/scenes.md, "The runner"):
 //   checkpoint.h5  the latest complete state (checkpoint.hpp), atomically replaced
 //   cycles.csv     one row per finished cycle: counts by kind, wall time
 //   scene.toml     the canonical scene the run used

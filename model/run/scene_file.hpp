@@ -1,5 +1,5 @@
 #pragma once
-// Scene files: TOML in, a validated Scene out, and back (README.md, "Scene files").
+// Scene files: TOML in, a validated Scene out, and back (docs/scenes.md, "Scene files").
 //
 // Required keys (they define the scene): layer.particles or layer.depth (N, from
 // which P = N L^2 phi / (pi/6)), layer.box, drive.gamma, drive.f_star,

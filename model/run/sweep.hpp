@@ -2,7 +2,7 @@
 // Sweeps: a base scene, the keys it varies with their values, the seeds, and a
 // preset (the settle rule and what it sets on every point), expanded into
 // points (point.hpp), each a checkpointed run that resumes where it stopped and
-// is skipped once it is recorded (README.md, "Sweeps").
+// is skipped once it is recorded (docs/sweeps.md).
 //
 // A sweep file (TOML):
 //   [sweep]

@@ -1,6 +1,6 @@
 #pragma once
 // The command line every sweep-driven claim shares, so that a claim's driver
-// owns only its sweep file and its verdict (README.md, "Sweeps"):
+// owns only its sweep file and its verdict (docs/sweeps.md):
 //
 //   CLAIM list    [--preset P] [--root R] [--pending]  the points, each recorded / partial / not run;
 //                 --pending: those not recorded, a line per task (its point names), for scripts
