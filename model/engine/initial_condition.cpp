@@ -43,9 +43,13 @@ Particles make_initial_layer(const Scene& scene) {
     const auto ix = (static_cast<std::int64_t>(k) % per_layer) % columns;
     const auto iy = (static_cast<std::int64_t>(k) % per_layer) / columns;
     Particle& p = particles[k];
-    p.position = Vec3((ix + 0.5) * w + random.uniform(-jitter_xy, jitter_xy),
-                      (iy + 0.5) * w + random.uniform(-jitter_xy, jitter_xy),
-                      plate_top + (layer + 0.5) * a + random.uniform(-jitter_z, jitter_z));
+    // One draw per statement, z first: the order of a call's arguments is
+    // unspecified (gcc and clang differ), and z, y, x is the order in which the
+    // recorded runs, built with gcc, drew them.
+    const double dz = random.uniform(-jitter_z, jitter_z);
+    const double dy = random.uniform(-jitter_xy, jitter_xy);
+    const double dx = random.uniform(-jitter_xy, jitter_xy);
+    p.position = Vec3((ix + 0.5) * w + dx, (iy + 0.5) * w + dy, plate_top + (layer + 0.5) * a + dz);
     p.velocity = Vec3(0.0, 0.0, random.uniform(-scene.initial_speed, scene.initial_speed));
     const double m = 1.0 / p.inv_mass;
     mean_vz += m * p.velocity.z();
