@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps test verify figures test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -15,9 +15,22 @@ build: deps
 deps:
 	@scripts/install-deps
 
-# The default suite: unit, oracle, validation and hard-case tests (minutes).
+# The default suite: unit, oracle, validation and hard-case tests (minutes),
+# then make verify.
 test: build
 	cd $(BUILD) && ctest -L fast --output-on-failure -j $(JOBS) --timeout 900
+	scripts/verify $(BUILD)
+
+# Every summary, verdict and the report recomputed from the committed data
+# alone (no simulation; seconds): fails if any differs from what is committed.
+verify: build
+	scripts/verify $(BUILD)
+
+# Every figure redrawn from the committed data (seconds).
+figures:
+	gnuplot -e "data='data/fig1'; out='figures/fig1'" figures/fig1.gp
+	gnuplot -e "data='data/fig2'; fig1='data/fig1'; out='figures/fig2'" figures/fig2.gp
+	gnuplot -e "data='data/fig4'; out='figures/fig4'" figures/fig4.gp
 
 # The long validations, opt-in.
 test-slow: build

@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--overwrite", overwrite, "start over, replacing the run the folder holds")->excludes(resume_flag);
   run_cmd->add_flag("--quiet", quiet, "no progress line and no parameter summary");
   bool record_layer = false;
-  run_cmd->add_flag("--record", record_layer, "record the layer and its height fields (README.md, \"Layer record\")");
+  run_cmd->add_flag("--record", record_layer, "record the layer and its height fields (docs/scenes.md, \"Layer record\")");
   auto* check_cmd = app.add_subcommand("check", "validate a scene file and print its derived parameters");
   check_cmd->add_option("scene", path, "scene file (TOML)")->required();
   std::int64_t from = 0;

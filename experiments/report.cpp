@@ -20,7 +20,6 @@
 
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
-#include "model/io/provenance.hpp"
 
 using namespace granular;
 
@@ -81,7 +80,7 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
   std::map<std::string, std::size_t> row_of;
   for (std::size_t r = 0; r < ours.rows(); ++r) row_of[ours.cell(r, "panel")] = r;
   md << "From `" << summary << "` (`experiments/fig1`); the paper's states from `paper/fig1_expected.csv`. "
-     << "A panel is *reproduced* when it has settled (README.md, \"When a scene has settled\") in the paper's "
+     << "A panel is *reproduced* when it has settled (docs/figures.md, \"When a scene has settled\") in the paper's "
      << "class and, for a pattern, with the paper's period of the waves (the correlations of same-phase fields); "
      << "a flat layer has no waves, so there only the class is judged and the layer's flight is shown.\n\n"
      << "| panel | Γ | f* | paper | ours | waves (C1, C2, C4) | layer's landings repeat every | λ* | Q2, Q4, Q6 "
@@ -302,8 +301,8 @@ int main(int argc, char** argv) {
     std::ostringstream md;
     md << "# Reproduction report" << (paper ? "" : " (quick preset: reduced scale, not a verdict on the paper)")
        << "\n\nBizon, Shattuck, Swift, McCormick & Swinney, Phys. Rev. Lett. 80, 57 (1998). Written by "
-       << "`build/experiments/report --preset " << preset << "` (`make report`) at commit " << build_commit() << " on "
-       << utc_timestamp() << "; every number below is read from the files it names.\n\n";
+       << "`build/experiments/report --preset " << preset << "` (`make report`); every number below is read from "
+       << "the files it names, and `make verify` checks that it still follows from them.\n\n";
     const std::string figures = paper ? "../figures/" : "../../figures/quick/";
     figure1(md, paper ? "data/fig1" : "data/quick/fig1", figures + "fig1.png");
     figure4(md, paper ? "data/fig4" : "data/quick/fig4", paper ? "data/fig1" : "data/quick/fig1", figures + "fig4.png");
