@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test verify figures test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps test verify figures eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -88,6 +88,7 @@ all: build
 	@$(MAKE) --no-print-directory fig1
 	@$(MAKE) --no-print-directory fig4
 	@$(MAKE) --no-print-directory fig2-run
+	@$(MAKE) --no-print-directory eps-fit-run
 	@$(MAKE) --no-print-directory gamma-c-run
 	@$(MAKE) --no-print-directory panel-f-run
 	$(BIN)/report --preset paper
@@ -137,6 +138,16 @@ fig2-run: build
 
 fig2-quick: build
 	$(BIN)/fig2 run --preset quick --jobs $(JOBS)
+
+# The fit of epsilon (experiments/eps_fit.cpp, configs/sweeps/eps_fit.toml):
+# eps-fit reprints the verdict from the recorded points (seconds); eps-fit-run
+# runs the four values of epsilon at Gamma = 3, f* = 0.205, N = 2.71 (about
+# 1 core-hour).
+eps-fit: build
+	$(BIN)/eps_fit verdict
+
+eps-fit-run: build
+	$(BIN)/eps_fit run --jobs $(JOBS)
 
 # What a wavelength costs against its error, from the committed per-cycle
 # states of the Figure 1 panels (experiments/cost_error.cpp; seconds).

@@ -221,6 +221,40 @@ TEST(Sweep, PanelFQuickPresetRunsBothNamedRampsEndToEnd) {
   expect_quick_claim_runs(GRANULAR_PANEL_F_BINARY, "panel_f", 7);
 }
 
+TEST(Sweep, EpsFitQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_EPS_FIT_BINARY, "eps_fit", 2); }
+
+// The epsilon fit's verdict on hand-written rows of the paper preset's points:
+// a 30 % drop agrees, a 10 % drop differs, a flat layer has no wavelength, and
+// a point under 100 cycles does not count.
+std::string eps_fit_verdict(const std::vector<std::pair<std::string, std::string>>& epsilon_rows) {
+  TempFolder out;
+  std::filesystem::create_directories(out.path() / "eps_fit" / "points");
+  for (const auto& [epsilon, cells] : epsilon_rows) {
+    std::ofstream row(out.path() / "eps_fit" / "points" / ("f_star0.205_depth2.71_epsilon" + epsilon + "_seed1.row.csv"));
+    row << "point,settled,cycles,cap,pattern,lambda,lambda_spread,lambda_star,core_hours\n"
+        << "f_star0.205_depth2.71_epsilon" << epsilon << "_seed1," << cells << ",0.1\n";
+  }
+  const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + GRANULAR_EPS_FIT_BINARY +
+                          " verdict --root " + out.str() + " > " + out.str("log") + " 2>&1";
+  EXPECT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
+  return granular::testing::read_text(out.str("eps_fit/verdict.csv"));
+}
+
+TEST(Sweep, EpsFitVerdictDecidesTheDropFromTheRecordedWavelengths) {
+  const auto drop_row = [](const std::string& verdict) {
+    const auto at = verdict.find("lambda falls by 30 %");
+    return verdict.substr(at, verdict.find('\n', at) - at);
+  };
+  EXPECT_NE(drop_row(eps_fit_verdict({{"0.5", "yes,100,300,squares,20,0.5,7.4"}, {"0.8", "no,300,300,stripes,14,0.5,5.2"}}))
+                .find(",agrees,"), std::string::npos);
+  EXPECT_NE(drop_row(eps_fit_verdict({{"0.5", "yes,100,300,squares,20,0.5,7.4"}, {"0.8", "yes,120,300,stripes,18,0.5,6.6"}}))
+                .find(",differs,"), std::string::npos);
+  EXPECT_NE(drop_row(eps_fit_verdict({{"0.5", "yes,100,300,squares,20,0.5,7.4"}, {"0.8", "yes,100,300,flat,18,0.5,6.6"}}))
+                .find("flat at 0.8"), std::string::npos);
+  EXPECT_NE(drop_row(eps_fit_verdict({{"0.5", "yes,100,300,squares,20,0.5,7.4"}, {"0.8", "yes,60,300,stripes,14,0.5,5.2"}}))
+                .find("not yet decided"), std::string::npos);
+}
+
 TEST(BrokenLineFit, FindsAKnownBreakInExactData) {
   // log lambda* against log f*: slope -0.4 below f* = 0.5 and -1.1 above.
   std::vector<double> x, y, s;

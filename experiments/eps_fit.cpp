@@ -1,0 +1,114 @@
+// eps_fit: the fit of the restitution coefficient epsilon in Bizon et al.
+// (1998), at Gamma = 3, f* = 0.205, N = 2.71 in L = 100 D with epsilon from 0.5
+// to 0.8 (configs/sweeps/eps_fit.toml). The statements:
+//   drop     "An increase of epsilon from 0.5 to 0.8 produces a 30% decrease in
+//            the wavelength": 1 - lambda(0.8)/lambda(0.5) within kDropTolerance
+//            of 0.30 (the paper gives one figure), fixed before the runs;
+//   ordered  lambda falls at every step of epsilon (reported beside it);
+//   matches  "epsilon = 0.7 ... matches experiment": the experiment's lambda at
+//            this point is only drawn in the paper's Figure 2, not given in its
+//            text, so ours is reported and the statement is not decided here.
+// A point counts once it is recorded (settled, or at its cap) with at least
+// kMinCycles cycles, as in Figure 2 (experiments/fig2.cpp); a flat point has no
+// wavelength, which contradicts the paper's fit.
+//
+//   eps_fit run [--jobs J] | point NAME... | list | verdict   (model/run/sweep_cli.hpp)
+// Writes data/eps_fit/summary.csv (one row per epsilon) and verdict.csv.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "model/io/atomic_file.hpp"
+#include "model/io/csv_table.hpp"
+#include "model/run/sweep_cli.hpp"
+
+using namespace granular;
+
+namespace {
+
+constexpr double kPaperDrop = 0.30;
+constexpr double kDropTolerance = 0.10;  // absolute, on the relative drop
+constexpr double kMinCycles = 100;       // as Figure 2's points (experiments/fig2.cpp)
+
+struct Wavelength {
+  std::string pattern;
+  double lambda = NAN, spread = NAN;
+};
+
+int verdict(const Sweep& sweep) {
+  const CsvTable t = CsvTable::read(sweep.out_dir + "/summary.csv");
+  std::map<double, Wavelength> by_epsilon;  // recorded points only
+  double core_hours = 0.0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    core_hours += t.number(r, "core_hours");
+    const bool recorded = t.cell(r, "settled") == "yes" || t.number(r, "cycles") >= t.number(r, "cap");
+    std::printf("%-36s %s cycles: %s, lambda %s D (spread %s), lambda* %s%s\n", t.cell(r, "point").c_str(),
+                t.cell(r, "cycles").c_str(), t.cell(r, "pattern").c_str(), t.cell(r, "lambda").c_str(),
+                t.cell(r, "lambda_spread").c_str(), t.cell(r, "lambda_star").c_str(),
+                recorded ? "" : " (not recorded yet)");
+    if (!recorded || t.number(r, "cycles") < kMinCycles) continue;
+    const Scene& scene = sweep.points[find_point(sweep, t.cell(r, "point"))].scene;
+    by_epsilon[scene.contact.restitution.epsilon] = {t.cell(r, "pattern"), t.number(r, "lambda"),
+                                                     t.number(r, "lambda_spread")};
+  }
+
+  std::ostringstream v;
+  v << "# the epsilon fit at Gamma = 3, f* = 0.205, N = 2.71 (experiments/eps_fit.cpp); lambda in D; cost in "
+       "core-hours\n"
+    << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
+
+  const auto low = by_epsilon.find(0.5), high = by_epsilon.find(0.8);
+  std::string drop_verdict = "not yet decided", drop = "", drop_error = "";
+  if (low != by_epsilon.end() && high != by_epsilon.end()) {
+    const Wavelength &a = low->second, &b = high->second;
+    if (a.pattern == "flat" || b.pattern == "flat") {
+      drop = std::string("no wavelength: ") + (a.pattern == "flat" ? "flat at 0.5" : "") +
+             (a.pattern == "flat" && b.pattern == "flat" ? " and " : "") + (b.pattern == "flat" ? "flat at 0.8" : "");
+      drop_verdict = "differs";
+    } else {
+      const double ratio = b.lambda / a.lambda;
+      const double ratio_error = ratio * std::hypot(a.spread / a.lambda, b.spread / b.lambda);
+      drop = fixed(1.0 - ratio, 3);
+      drop_error = fixed(ratio_error, 3);
+      drop_verdict = std::abs(1.0 - ratio - kPaperDrop) <= kDropTolerance ? "agrees" : "differs";
+    }
+  }
+  std::printf("epsilon 0.5 -> 0.8: relative drop of lambda %s +- %s (paper %.2f, tolerance %.2f): %s\n", drop.c_str(),
+              drop_error.c_str(), kPaperDrop, kDropTolerance, drop_verdict.c_str());
+  v << "lambda falls by 30 % from epsilon 0.5 to 0.8," << kPaperDrop << ',' << drop << ',' << drop_error << ','
+    << kDropTolerance << ',' << drop_verdict << ',' << core_hours << '\n';
+
+  // Ordered: lambda falls at every recorded step of epsilon that has a wavelength.
+  int steps = 0, falls = 0;
+  const Wavelength* previous = nullptr;
+  for (const auto& [epsilon, w] : by_epsilon) {
+    if (w.pattern == "flat") continue;
+    if (previous) {
+      ++steps;
+      falls += w.lambda < previous->lambda;
+    }
+    previous = &w;
+  }
+  v << "lambda falls at every step of epsilon,yes," << falls << " of " << steps << " steps,,,"
+    << (steps == 0 ? "not yet decided" : "reported") << ',' << core_hours << '\n';
+
+  const auto fitted = by_epsilon.find(0.7);
+  const std::string ours = fitted == by_epsilon.end()   ? std::string("not yet run")
+                           : fitted->second.pattern == "flat" ? std::string("flat")
+                                                        : fixed(fitted->second.lambda, 2);
+  v << "epsilon = 0.7 matches the experiment's lambda,in Figure 2 only," << ours << ','
+    << (fitted == by_epsilon.end() ? "" : number_or_empty(fitted->second.spread))
+    << ",,not decided (the experiment's value is not in the text)," << core_hours << '\n';
+  std::printf("epsilon = 0.7: lambda %s D; the experiment's value is drawn in Figure 2 only: not decided\n",
+              ours.c_str());
+  write_text_atomically(sweep.out_dir + "/verdict.csv", v.str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return sweep_main(argc, argv, {"eps_fit", "eps_fit: the fit of epsilon at Gamma = 3, f* = 0.205, N = 2.71",
+                                 "configs/sweeps/eps_fit.toml", verdict});
+}
