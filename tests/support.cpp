@@ -101,10 +101,16 @@ double kinetic_energy(const Particles& particles, const std::vector<Vec3>& veloc
 double brute_force_deepest_overlap(const Simulation& sim, double t) {
   const auto r = sim.positions_at(t);
   const auto& ps = sim.particles();
+  const bool periodic = sim.scene().container == Container::periodic_gas;
+  const double L = sim.scene().box;
   double deepest = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i)
-    for (std::size_t j = i + 1; j < ps.size(); ++j)
-      deepest = std::max(deepest, ps[i].radius + ps[j].radius - (r[i] - r[j]).norm());
+    for (std::size_t j = i + 1; j < ps.size(); ++j) {
+      Vec3 d = r[i] - r[j];
+      if (periodic)  // the nearest image
+        for (int axis = 0; axis < 3; ++axis) d[axis] -= L * std::round(d[axis] / L);
+      deepest = std::max(deepest, ps[i].radius + ps[j].radius - d.norm());
+    }
   return deepest;
 }
 
@@ -123,6 +129,10 @@ void expect_sound(const Simulation& sim) {
     ASSERT_TRUE(p.position.allFinite() && p.velocity.allFinite() && p.spin.allFinite());
   EXPECT_LE(sim.diagnostics().deepest_overlap, overlap_limit);
   EXPECT_LE(sim.deepest_overlap_now(), overlap_limit);
+  // Also over all pairs, independently of the engine's cell grid (which a
+  // sphere filed in the wrong cell would escape), wherever that is affordable.
+  if (sim.particles().size() <= brute_force_limit)
+    EXPECT_LE(brute_force_deepest_overlap(sim, sim.time()), overlap_limit);
 }
 
 Gas make_gas(int per_side, double phi, double temperature, std::uint64_t seed) {

@@ -69,7 +69,9 @@ inline constexpr double overlap_limit = 1e-9;
 // whether t_end was reached.
 bool run_within_budget(Simulation& sim, double t_end, std::uint64_t budget);
 
-// Every state finite, and no overlap deeper than overlap_limit, now or at any contact.
+// Every state finite, and no overlap deeper than overlap_limit, now or at any
+// contact; now also by brute force over all pairs up to brute_force_limit spheres.
+inline constexpr std::size_t brute_force_limit = 10000;
 void expect_sound(const Simulation& sim);
 
 // A hard-sphere gas in the periodic cube: N spheres of diameter 1 on a simple

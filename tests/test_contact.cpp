@@ -500,5 +500,38 @@ TEST(ResolveContact, ElasticFlagUsesRestitutionOne) {
   EXPECT_NEAR(out.impulse.dot(n), 0.5 * 2.0 * 2.0, 1e-15);  // m12 (1 + 1) |u_n|
 }
 
+// The TC contact (elastic = true) is the smooth elastic sphere: an impulse
+// along the normal only, so the spins and the tangential contact velocity are
+// untouched and the kinetic energy is conserved, whatever the friction law
+// would have done. Random spinning pairs, and a sphere on the moving plate.
+TEST(ResolveContact, ElasticFlagGivesNoTangentialImpulseAndConservesEnergy) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> speed(-2.0, 2.0);
+  const auto random3 = [&] { return draw3([&] { return speed(rng); }); };
+  const ContactLaw law = law_with(0.7, 0.5, 0.35);
+  for (int k = 0; k < 200; ++k) {
+    const Vec3 n = random3().normalized();
+    ContactBody one = solid_sphere(1.01, true, random3(), random3());
+    ContactBody two = k % 4 == 0 ? ContactBody{random3(), Vec3::Zero(), 0.0, 0.0, 0.0}  // the plate
+                                 : solid_sphere(0.99, true, random3(), random3());
+    if (contact_velocity(one, two, n).dot(n) >= 0.0) one.velocity -= 5.0 * n;  // approaching
+    const Vec3 u = contact_velocity(one, two, n), w1 = one.spin, w2 = two.spin;
+    const double energy = kinetic_energy(one) + kinetic_energy(two);
+    const double relative_speed = (one.velocity - two.velocity).norm();
+    const ContactOutcome out = resolve_contact(one, two, n, law, /*elastic=*/true);
+    const double J = out.impulse.norm(), scale = 1e-14 * (J + u.norm());
+    EXPECT_LE((out.impulse - out.impulse.dot(n) * n).norm(), 1e-15 * J) << k;
+    EXPECT_LE((one.spin - w1).norm(), scale) << k;
+    EXPECT_LE((two.spin - w2).norm(), scale) << k;
+    const Vec3 u_after = contact_velocity(one, two, n);
+    EXPECT_LE(((u_after - u_after.dot(n) * n) - (u - u.dot(n) * n)).norm(), scale) << k;
+    EXPECT_NEAR(u_after.dot(n), -u.dot(n), scale) << k;
+    if (two.inv_mass > 0.0)
+      EXPECT_NEAR(kinetic_energy(one) + kinetic_energy(two), energy, 1e-14 * energy) << k;
+    else  // the driven plate does work in the lab frame; in its own frame the speed is kept
+      EXPECT_NEAR((one.velocity - two.velocity).norm(), relative_speed, 1e-14 * relative_speed) << k;
+  }
+}
+
 }  // namespace
 }  // namespace granular

@@ -101,6 +101,8 @@ void check_against_brute_force(Simulation& sim, int contacts) {
     ASSERT_EQ(engine.a, oracle.a) << "contact " << k;
     ASSERT_EQ(engine.b, oracle.b) << "contact " << k;
     sim.step();
+    // No pair overlapping at the contact just made, over all pairs.
+    ASSERT_LE(testing::brute_force_deepest_overlap(sim, sim.time()), testing::overlap_limit) << "contact " << k;
   }
 }
 
