@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps test verify figures eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -98,16 +98,33 @@ fig1: build
 	$(BIN)/fig1 table --preset paper
 	gnuplot -e "data='data/fig1'; out='figures/fig1'" figures/fig1.gp
 
-# The quick preset: the same panels in a box of 40 D (minutes, not hours).
-quick: build
-	@$(MAKE) --no-print-directory fig1-quick
-	@$(MAKE) --no-print-directory fig4-quick
+# The quick preset (minutes): the paper's scenes (a), (b) and (g) at full size
+# for their first 12 cycles (configs/quick; the wavelength and the period, not
+# the class), Figure 4 from them, the one-ball claims, make verify, and
+# data/quick/report.md, which sets each number beside the settled paper-scale
+# run's. Builds the drivers only, not the tests.
+QUICK_PANELS := a b g
+quick: drivers
+	@$(MAKE) --no-print-directory fig1-quick-panels
+	$(BIN)/fig4 --preset quick
+	gnuplot -e "data='data/quick/fig4'; out='figures/quick/fig4'" figures/fig4.gp
+	$(BIN)/one_ball > /dev/null
+	scripts/verify $(BUILD)
 	$(BIN)/report --preset quick
 
-fig1-quick: build
-	@$(MAKE) --no-print-directory -j $(JOBS) $(PANELS:%=fig1-quick-%)
+fig1-quick: drivers
+	@$(MAKE) --no-print-directory fig1-quick-panels
+
+fig1-quick-panels:
+	@$(MAKE) --no-print-directory -j $(JOBS) $(QUICK_PANELS:%=fig1-quick-%)
 	$(BIN)/fig1 table --preset quick
 	gnuplot -e "data='data/quick/fig1'; out='figures/quick/fig1'" figures/fig1.gp
+
+# The claim drivers and the runner, without the tests and benchmarks.
+DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result
+drivers: deps
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
+	@cmake --build $(BUILD) -j $(JOBS) --target $(DRIVERS)
 
 # The reproduction report (paper/report.md) from whatever data/ holds now.
 report: build
@@ -119,8 +136,8 @@ fig4: build
 	$(BIN)/fig4 --preset paper
 	gnuplot -e "data='data/fig4'; out='figures/fig4'" figures/fig4.gp
 
-fig4-quick: build
-	@$(MAKE) --no-print-directory -j $(JOBS) fig1-quick-a fig1-quick-b fig1-quick-g
+fig4-quick: drivers
+	@$(MAKE) --no-print-directory fig1-quick-panels
 	$(BIN)/fig4 --preset quick
 	gnuplot -e "data='data/quick/fig4'; out='figures/quick/fig4'" figures/fig4.gp
 

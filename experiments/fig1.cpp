@@ -13,8 +13,9 @@
 // and writes panel_PANEL-seedN.*, beside the panel and outside summary.csv.
 //
 // Presets: paper reads configs/scene_PANEL.toml (P = 60000, L = 100 D) and
-// writes data/fig1/; quick reads configs/quick/scene_PANEL.toml (L = 40 D, the
-// same depth) and writes data/quick/fig1/; shallow reads configs/shallow/ (the
+// writes data/fig1/; quick reads configs/quick/scene_PANEL.toml (the paper's
+// scenes (a), (b) and (g) for their first 12 cycles: the wavelength, not the
+// class; settle window 5) and writes data/quick/fig1/; shallow reads configs/shallow/ (the
 // same Gamma and f* at N = 2.71 in L = 50 D, the paper's scaling at an eighth of
 // the spheres) and writes data/shallow/fig1/. A scene file's run.cycles is the
 // panel's cycle cap. Outputs per panel (docs/figures.md, "Figure 1"):
@@ -58,7 +59,7 @@ struct Preset {
 
 Preset preset(const std::string& name) {
   if (name == "paper") return {"paper", "configs", "data/fig1", {.window = 20, .min_cycles = 100}};
-  if (name == "quick") return {"quick", "configs/quick", "data/quick/fig1", {.window = 10, .min_cycles = 40}};
+  if (name == "quick") return {"quick", "configs/quick", "data/quick/fig1", {.window = 5, .min_cycles = 12}};
   if (name == "shallow") return {"shallow", "configs/shallow", "data/shallow/fig1", {.window = 20, .min_cycles = 100}};
   throw std::invalid_argument("--preset must be paper, quick or shallow, not '" + name + "'");
 }

@@ -4,7 +4,9 @@
 //
 // paper: writes paper/report.md from data/fig1, data/fig4, data/regularisation
 // and data/bench; quick: writes data/quick/report.md from data/quick/fig1 and
-// data/quick/fig4. The paper's statements come from paper/fig1_expected.csv
+// data/quick/fig4 (the paper's scenes for their first cycles) beside data/fig1
+// and data/cost_error, with data/one_ball and data/fig2's committed verdicts.
+// The paper's statements come from paper/fig1_expected.csv
 // (Figure 1) and from the text (t_d = t_g = T/2). A missing input is reported
 // as not run, not an error. The verdict rules are stated in the report.
 #include <CLI/CLI.hpp>
@@ -287,6 +289,72 @@ void shallow(std::ostream& md) {
   md << "\n";
 }
 
+// The quick preset's Figure 1: the paper's own scenes for their first cycles
+// (configs/quick), each beside the settled paper-scale run of the same scene
+// (data/fig1) and the paper. Judged is what a dozen cycles can give: the
+// wavelength, within kQuickLambdaTolerance of the settled run's, and the period
+// of the waves; the class, which takes hundreds of cycles, is shown beside the
+// cycles and core-hours the settled run needed for it (data/cost_error).
+constexpr double kQuickLambdaTolerance = 0.05;  // the tolerance of data/cost_error/converged.csv
+
+void quick_figure1(std::ostream& md, const std::string& figure) {
+  md << "## Figure 1 at paper scale, the first cycles\n\n";
+  const std::string quick = "data/quick/fig1/summary.csv", full = "data/fig1/summary.csv";
+  const std::string converged = "data/cost_error/converged.csv";
+  if (!std::filesystem::exists(quick) || !std::filesystem::exists(full)) {
+    md << "Not run yet (`" << quick << "` or `" << full << "` is missing).\n\n";
+    return;
+  }
+  const CsvTable q = CsvTable::read(quick), f = CsvTable::read(full), paper = CsvTable::read("paper/fig1_expected.csv");
+  const auto row_of = [](const CsvTable& t, const std::string& panel) {
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if (t.cell(r, "panel") == panel) return r;
+    return t.rows();
+  };
+  std::map<std::string, std::string> class_cost;  // panel -> "K cycles, H core-hours" (window 20)
+  if (std::filesystem::exists(converged)) {
+    const CsvTable c = CsvTable::read(converged);
+    for (std::size_t r = 0; r < c.rows(); ++r)
+      if (c.cell(r, "window") == "20" && !c.cell(r, "class_cycles").empty())
+        class_cost[c.cell(r, "panel")] = c.cell(r, "class_cycles") + " cycles, " +
+                                         fixed(c.number(r, "class_core_hours"), 1) + " core-hours";
+  }
+  md << "The paper's scenes (P = 60000, L = 100 D; `configs/quick/`) from the fresh layer for their first cycles "
+        "(`fig1 run PANEL --preset quick`), from `" << quick << "`, beside the settled paper-scale run of the same "
+        "scene and seed (`" << full << "`) and the paper (`paper/fig1_expected.csv`). A wavelength *agrees* when "
+        "λ* is within " << fixed(100.0 * kQuickLambdaTolerance, 0) << " % of the settled run's; the class is shown, "
+        "not judged (it settles only after the cycles in the last column).\n\n"
+     << "| panel | Γ | f* | paper | settled run: class, waves, λ* | first cycles: class, waves, λ* | λ* difference "
+        "| wavelength | cycles, wall (s) | the class took |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  int agree = 0, judged = 0;
+  for (std::size_t r = 0; r < q.rows(); ++r) {
+    const std::string panel = q.cell(r, "panel");
+    const std::size_t k = row_of(f, panel), p = row_of(paper, panel);
+    const std::string expected = p < paper.rows() ? paper.cell(p, "pattern") + ", " + paper.cell(p, "period") : "—";
+    md << "| " << panel << " | " << q.cell(r, "gamma") << " | " << q.cell(r, "f_star") << " | " << expected << " | ";
+    if (k == f.rows()) md << "— | ";
+    else
+      md << f.cell(k, "pattern") << ", " << f.cell(k, "period") << ", " << number_or_dash(f, k, "lambda_star", 2)
+         << (f.cell(k, "settled") == "yes" ? "" : " (not settled)") << " | ";
+    md << q.cell(r, "pattern") << ", " << q.cell(r, "period") << ", " << number_or_dash(q, r, "lambda_star", 2) << " | ";
+    if (k == f.rows() || q.cell(r, "lambda_star").empty() || f.cell(k, "lambda_star").empty()) {
+      md << "— | — | ";
+    } else {
+      const double difference = q.number(r, "lambda_star") / f.number(k, "lambda_star") - 1.0;
+      const bool ok = std::abs(difference) <= kQuickLambdaTolerance;
+      ++judged;
+      agree += ok;
+      md << (difference >= 0 ? "+" : "") << fixed(100.0 * difference, 1) << " % | " << (ok ? "**agrees**" : "differs")
+         << " | ";
+    }
+    md << q.cell(r, "cycles") << ", " << fixed(q.number(r, "wall_s"), 0) << " | "
+       << (class_cost.count(panel) ? class_cost[panel] : std::string("—")) << " |\n";
+  }
+  md << "\n" << agree << " of " << judged << " wavelengths agree with the settled paper-scale runs.\n\n"
+     << "![Figure 1, first cycles](" << figure << ")\n\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -299,12 +367,22 @@ int main(int argc, char** argv) {
     const bool paper = preset == "paper";
     const std::string out = paper ? "paper/report.md" : "data/quick/report.md";
     std::ostringstream md;
-    md << "# Reproduction report" << (paper ? "" : " (quick preset: reduced scale, not a verdict on the paper)")
+    md << "# Reproduction report" << (paper ? "" : " (quick preset)")
        << "\n\nBizon, Shattuck, Swift, McCormick & Swinney, Phys. Rev. Lett. 80, 57 (1998). Written by "
-       << "`build/experiments/report --preset " << preset << "` (`make report`); every number below is read from "
-       << "the files it names, and `make verify` checks that it still follows from them.\n\n";
+       << "`build/experiments/report --preset " << preset << "` (`make " << (paper ? "report" : "quick")
+       << "`); every number below is read from the files it names, and `make verify` checks that it still follows "
+          "from them.\n\n";
+    if (!paper)
+      md << "**What this is.** Minutes of the paper's own scenes at full size from a fresh start, the one-ball "
+            "model's transition claims (milliseconds), and the committed paper-scale verdicts, which `make quick` "
+            "has just recomputed from the committed data (`make verify`) before writing this. **What it is not.** "
+            "Not Figure 1 from nothing: at paper scale a wavelength settles within the first cycles but a "
+            "pattern's class takes far longer (the last column of the table below gives what each settled run "
+            "needed), so the classes here are shown, not judged; the paper-scale verdicts are in `paper/report.md` "
+            "(`make all` regenerates them).\n\n";
     const std::string figures = paper ? "../figures/" : "../../figures/quick/";
-    figure1(md, paper ? "data/fig1" : "data/quick/fig1", figures + "fig1.png");
+    if (paper) figure1(md, "data/fig1", figures + "fig1.png");
+    else quick_figure1(md, figures + "fig1.png");
     figure4(md, paper ? "data/fig4" : "data/quick/fig4", paper ? "data/fig1" : "data/quick/fig1", figures + "fig4.png");
     if (paper) {
       verdicts(md, "Figure 2: the wavelength against f* at two depths", "data/fig2",
@@ -323,6 +401,10 @@ int main(int argc, char** argv) {
                "(`scripts/regularisation-study`),");
       embedded(md, "Speed", "data/bench/engine_bench.txt",
                "Figure 1 scene (b) at full size after a warm-up (`make bench-b`); the target is at most 7 s per cycle,");
+    } else {
+      one_ball(md);
+      verdicts(md, "Figure 2 at paper scale (committed)", "data/fig2",
+               "The committed verdicts of Figure 2 (`make fig2`; see `paper/report.md`).");
     }
     std::filesystem::create_directories(std::filesystem::path(out).parent_path());
     write_text_atomically(out, md.str());
