@@ -108,7 +108,7 @@ quick: drivers
 	@$(MAKE) --no-print-directory fig1-quick-panels
 	$(BIN)/fig4 --preset quick
 	gnuplot -e "data='data/quick/fig4'; out='figures/quick/fig4'" figures/fig4.gp
-	$(BIN)/one_ball > /dev/null
+	$(BIN)/one_ball --out data/quick/one_ball > /dev/null
 	scripts/verify $(BUILD)
 	$(BIN)/report --preset quick
 

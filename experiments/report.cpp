@@ -5,7 +5,7 @@
 // paper: writes paper/report.md from data/fig1, data/fig4, data/regularisation
 // and data/bench; quick: writes data/quick/report.md from data/quick/fig1 and
 // data/quick/fig4 (the paper's scenes for their first cycles) beside data/fig1
-// and data/cost_error, with data/one_ball and data/fig2's committed verdicts.
+// and data/cost_error, with data/quick/one_ball and data/fig2's committed verdicts.
 // The paper's statements come from paper/fig1_expected.csv
 // (Figure 1) and from the text (t_d = t_g = T/2). A missing input is reported
 // as not run, not an error. The verdict rules are stated in the report.
@@ -234,10 +234,10 @@ void verdicts(std::ostream& md, const std::string& title, const std::string& dir
   md << "\n";
 }
 
-// The one-ball model's transition claims (data/one_ball/summary.csv, make one-ball).
-void one_ball(std::ostream& md) {
+// The one-ball model's transition claims (DIR/summary.csv: data/one_ball from make one-ball, or the quick preset's).
+void one_ball(std::ostream& md, const std::string& dir) {
   md << "## The transitions on the one-ball model\n\n";
-  const std::string path = "data/one_ball/summary.csv";
+  const std::string path = dir + "/summary.csv";
   if (!std::filesystem::exists(path)) {
     md << "Not run yet (`" << path << "` is missing).\n\n";
     return;
@@ -390,7 +390,7 @@ int main(int argc, char** argv) {
                "it from the recorded points, `make fig2-run` runs those not yet recorded). The statements and their "
                "tolerances, fixed before the runs, are in `experiments/fig2.cpp`.");
       md << "![Figure 2](" << figures << "fig2.png)\n\n";
-      one_ball(md);
+      one_ball(md, "data/one_ball");
       verdicts(md, "The onset of f/2 patterns, Γc", "data/gamma_c",
                "Γ ramped up from a flat layer and back down at f* = 0.3, 0.44 and 0.6, each step from the final "
                "state of the last (`configs/sweeps/gamma_c.toml`; `make gamma-c`, `make gamma-c-run`), beside the "
@@ -402,7 +402,7 @@ int main(int argc, char** argv) {
       embedded(md, "Speed", "data/bench/engine_bench.txt",
                "Figure 1 scene (b) at full size after a warm-up (`make bench-b`); the target is at most 7 s per cycle,");
     } else {
-      one_ball(md);
+      one_ball(md, "data/quick/one_ball");
       verdicts(md, "Figure 2 at paper scale (committed)", "data/fig2",
                "The committed verdicts of Figure 2 (`make fig2`; see `paper/report.md`).");
     }
