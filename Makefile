@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps drivers test verify figures fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -83,20 +83,45 @@ compare-compilers: build
 # Figure 1: each panel runs until settled (experiments/fig1.cpp), JOBS at a
 # time, then the table and the figure.
 PANELS := a b c e f g h
-# One step after the other (a -j here would run two panel sets side by side).
-all: build
+
+# Where the runs write: OUT, a tree of its own (results/, git-ignored; run
+# again, every run resumes there). The committed results in data/ are written
+# only when asked: OUT=data. Where the verdict and figure targets read: DATA,
+# the committed results unless named. Figures go beside a tree's data
+# (OUT/figures), or to figures/ for data/.
+OUT ?= results
+DATA ?= data
+figures_of = $(if $(filter data,$(1)),figures,$(1)/figures)
+
+# Every figure and claim at paper scale from nothing into OUT, one step after
+# the other (a -j here would run two sets side by side), after printing what it
+# will run and its measured cost (scripts/plan-all); then the report of OUT
+# (OUT/report.md) and make compare.
+all: drivers
+	@scripts/plan-all $(OUT) $(JOBS)
 	@$(MAKE) --no-print-directory fig1
 	@$(MAKE) --no-print-directory fig4
 	@$(MAKE) --no-print-directory fig2-run
 	@$(MAKE) --no-print-directory eps-fit-run
 	@$(MAKE) --no-print-directory gamma-c-run
 	@$(MAKE) --no-print-directory panel-f-run
-	$(BIN)/report --preset paper
+	$(BIN)/cost_error --data $(OUT) > /dev/null
+	$(BIN)/one_ball --out $(OUT)/one_ball > /dev/null
+	$(BIN)/report --root $(OUT)
+	@$(MAKE) --no-print-directory compare
 
-fig1: build
+# The regenerated tree beside the committed one, claim by claim, with each
+# claim's tolerance (experiments/compare.cpp): statistics and verdicts, not bits.
+compare: drivers
+	$(BIN)/compare --committed data --regenerated $(OUT)
+
+# Figure 1: each panel runs until settled (experiments/fig1.cpp) into OUT, JOBS
+# at a time, then the table and the figure.
+fig1: drivers
 	@$(MAKE) --no-print-directory -j $(JOBS) $(PANELS:%=fig1-paper-%)
-	$(BIN)/fig1 table --preset paper
-	gnuplot -e "data='data/fig1'; out='figures/fig1'" figures/fig1.gp
+	$(BIN)/fig1 table --preset paper --root $(OUT)
+	@mkdir -p $(call figures_of,$(OUT))
+	gnuplot -e "data='$(OUT)/fig1'; out='$(call figures_of,$(OUT))/fig1'" figures/fig1.gp
 
 # The quick preset (minutes): the paper's scenes (a), (b) and (g) at full size
 # for their first 12 cycles (configs/quick; the wavelength and the period, not
@@ -121,20 +146,22 @@ fig1-quick-panels:
 	gnuplot -e "data='data/quick/fig1'; out='figures/quick/fig1'" figures/fig1.gp
 
 # The claim drivers and the runner, without the tests and benchmarks.
-DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result
+DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare
 drivers: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target $(DRIVERS)
 
-# The reproduction report (paper/report.md) from whatever data/ holds now.
-report: build
-	$(BIN)/report --preset paper
+# The reproduction report of DATA: paper/report.md for data/, else DATA/report.md.
+report: drivers
+	$(BIN)/report --preset paper --root $(DATA)
 
-# Figure 4 and t_d, t_g: the layer's flights in panels (a), (b) and (g).
-fig4: build
+# Figure 4 and t_d, t_g: the layer's flights in panels (a), (b) and (g), run
+# into OUT if they are not there yet.
+fig4: drivers
 	@$(MAKE) --no-print-directory -j $(JOBS) fig1-paper-a fig1-paper-b fig1-paper-g
-	$(BIN)/fig4 --preset paper
-	gnuplot -e "data='data/fig4'; out='figures/fig4'" figures/fig4.gp
+	$(BIN)/fig4 --from $(OUT)/fig1 --out $(OUT)/fig4
+	@mkdir -p $(call figures_of,$(OUT))
+	gnuplot -e "data='$(OUT)/fig4'; out='$(call figures_of,$(OUT))/fig4'" figures/fig4.gp
 
 fig4-quick: drivers
 	@$(MAKE) --no-print-directory fig1-quick-panels
@@ -142,63 +169,64 @@ fig4-quick: drivers
 	gnuplot -e "data='data/quick/fig4'; out='figures/quick/fig4'" figures/fig4.gp
 
 # Figure 2: the sweep of configs/sweeps/fig2.toml (experiments/fig2.cpp). fig2
-# redraws it and reprints its verdicts from the recorded points in seconds;
-# fig2-run runs the points not yet recorded (tens of core-hours at paper scale;
-# JOBS at a time, each resuming its checkpoint), then redraws.
-fig2: build
-	$(BIN)/fig2 verdict
-	gnuplot -e "data='data/fig2'; fig1='data/fig1'; out='figures/fig2'" figures/fig2.gp
+# redraws it and reprints its verdicts from the recorded points of DATA in
+# seconds; fig2-run runs the points not yet recorded in OUT (tens of core-hours
+# at paper scale; JOBS at a time, each resuming its checkpoint), then redraws.
+fig2: drivers
+	$(BIN)/fig2 verdict --root $(DATA)
+	@mkdir -p $(call figures_of,$(DATA))
+	gnuplot -e "data='$(DATA)/fig2'; fig1='$(DATA)/fig1'; out='$(call figures_of,$(DATA))/fig2'" figures/fig2.gp
 
-fig2-run: build
-	$(BIN)/fig2 run --jobs $(JOBS)
-	@$(MAKE) --no-print-directory fig2
+fig2-run: drivers
+	$(BIN)/fig2 run --jobs $(JOBS) --root $(OUT)
+	@$(MAKE) --no-print-directory fig2 DATA=$(OUT)
 
-fig2-quick: build
+fig2-quick: drivers
 	$(BIN)/fig2 run --preset quick --jobs $(JOBS)
 
 # The fit of epsilon (experiments/eps_fit.cpp, configs/sweeps/eps_fit.toml):
-# eps-fit reprints the verdict from the recorded points (seconds); eps-fit-run
-# runs the four values of epsilon at Gamma = 3, f* = 0.205, N = 2.71 (about
-# 1 core-hour).
-eps-fit: build
-	$(BIN)/eps_fit verdict
+# eps-fit reprints the verdict from the recorded points of DATA (seconds);
+# eps-fit-run runs the four values of epsilon at Gamma = 3, f* = 0.205,
+# N = 2.71 into OUT (about a core-hour).
+eps-fit: drivers
+	$(BIN)/eps_fit verdict --root $(DATA)
 
-eps-fit-run: build
-	$(BIN)/eps_fit run --jobs $(JOBS)
+eps-fit-run: drivers
+	$(BIN)/eps_fit run --jobs $(JOBS) --root $(OUT)
 
-# What a wavelength costs against its error, from the committed per-cycle
-# states of the Figure 1 panels (experiments/cost_error.cpp; seconds).
-cost-error: build
-	$(BIN)/cost_error
+# What a wavelength costs against its error, from the per-cycle states of the
+# Figure 1 panels of DATA (experiments/cost_error.cpp; seconds).
+cost-error: drivers
+	$(BIN)/cost_error --data $(DATA)
 
 # The onset of f/2 patterns (experiments/gamma_c.cpp): Gamma ramped up and down
 # at three f* (configs/sweeps/gamma_c.toml). gamma-c reprints the verdict from
-# the recorded steps (seconds); gamma-c-run runs the ramps (hours).
-gamma-c: build
-	$(BIN)/gamma_c verdict
+# the recorded steps of DATA (seconds); gamma-c-run runs the ramps into OUT (hours).
+gamma-c: drivers
+	$(BIN)/gamma_c verdict --root $(DATA)
 
-gamma-c-run: build
-	$(BIN)/gamma_c run --jobs $(JOBS)
+gamma-c-run: drivers
+	$(BIN)/gamma_c run --jobs $(JOBS) --root $(OUT)
 
 # Figure 1 panel (f) reached by ramps of Gamma from above and from below
 # (experiments/panel_f.cpp, configs/sweeps/panel_f.toml): the verdict from the
-# recorded steps (seconds), and the ramps (hours at paper scale).
-panel-f: build
-	$(BIN)/panel_f verdict
+# recorded steps of DATA (seconds), and the ramps into OUT (hours at paper scale).
+panel-f: drivers
+	$(BIN)/panel_f verdict --root $(DATA)
 
-panel-f-run: build
-	$(BIN)/panel_f run --jobs $(JOBS)
+panel-f-run: drivers
+	$(BIN)/panel_f run --jobs $(JOBS) --root $(OUT)
 
 # The transition claims gamma-c, fss, gamma-c2 and fss2 on the one-ball model of
 # the paper's heuristics (experiments/one_ball.cpp): builds only its driver and
-# runs in milliseconds; writes data/one_ball/summary.csv and flights.csv.
+# runs in milliseconds; writes DATA/one_ball/summary.csv and flights.csv.
 one-ball: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target one_ball
-	$(BIN)/one_ball
+	$(BIN)/one_ball --out $(DATA)/one_ball
 
 fig1-paper-%:
-	$(BIN)/fig1 run $* --preset paper
+	$(BIN)/fig1 run $* --preset paper --root $(OUT)
 
 fig1-quick-%:
 	$(BIN)/fig1 run $* --preset quick

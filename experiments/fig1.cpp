@@ -8,6 +8,9 @@
 //   fig1 spectrum PANEL [--preset ...]      the spectrum of its latest fields (panel_PANEL.h5)
 //   fig1 table [--preset paper|quick|shallow]       summary.csv from the panels done
 //
+// --root R (every command): the data tree, data by default (the committed
+// results); make all runs into a tree of its own (Makefile, OUT).
+//
 // --seed N (run, analyse, spectrum): a replica of the panel from another initial
 // condition, the scene's [initial] seed replaced by N; it runs in runs/PANEL-seedN
 // and writes panel_PANEL-seedN.*, beside the panel and outside summary.csv.
@@ -57,10 +60,11 @@ struct Preset {
   SettleCriterion settle;
 };
 
-Preset preset(const std::string& name) {
-  if (name == "paper") return {"paper", "configs", "data/fig1", {.window = 20, .min_cycles = 100}};
-  if (name == "quick") return {"quick", "configs/quick", "data/quick/fig1", {.window = 5, .min_cycles = 12}};
-  if (name == "shallow") return {"shallow", "configs/shallow", "data/shallow/fig1", {.window = 20, .min_cycles = 100}};
+// root: the data tree, data (the committed results) unless --root names another.
+Preset preset(const std::string& name, const std::string& root) {
+  if (name == "paper") return {"paper", "configs", root + "/fig1", {.window = 20, .min_cycles = 100}};
+  if (name == "quick") return {"quick", "configs/quick", root + "/quick/fig1", {.window = 5, .min_cycles = 12}};
+  if (name == "shallow") return {"shallow", "configs/shallow", root + "/shallow/fig1", {.window = 20, .min_cycles = 100}};
   throw std::invalid_argument("--preset must be paper, quick or shallow, not '" + name + "'");
 }
 
@@ -281,13 +285,14 @@ int spectrum(const std::string& panel, const Preset& p) {
 int main(int argc, char** argv) {
   CLI::App app{"fig1: the Figure 1 scenes of Bizon et al. (1998), each until settled"};
   app.require_subcommand(1);
-  std::string preset_name = "paper", panel;
+  std::string preset_name = "paper", panel, root = "data";
   std::optional<std::uint64_t> seed;
   // What every command on one panel takes: the panel, the preset and a replica's seed.
   const auto add_panel_options = [&](CLI::App* command) {
     command->add_option("panel", panel, "a, b, c (c and d), e, f, g or h")->required()->check(CLI::IsMember(panels));
     command->add_option("--preset", preset_name, "paper, quick or shallow")->check(CLI::IsMember({"paper", "quick", "shallow"}));
     command->add_option("--seed", seed, "a replica from another initial condition: the scene's seed replaced by this");
+    command->add_option("--root", root, "the data tree (default data; make all writes its own)");
   };
   auto* run_cmd = app.add_subcommand("run", "run (or resume) one panel until it settles or reaches its cycle cap");
   add_panel_options(run_cmd);
@@ -301,9 +306,10 @@ int main(int argc, char** argv) {
   add_panel_options(spectrum_cmd);
   auto* table_cmd = app.add_subcommand("table", "write summary.csv from the panels run so far");
   table_cmd->add_option("--preset", preset_name, "paper, quick or shallow")->check(CLI::IsMember({"paper", "quick", "shallow"}));
+  table_cmd->add_option("--root", root, "the data tree (default data)");
   CLI11_PARSE(app, argc, argv);
   try {
-    const Preset p = preset(preset_name);
+    const Preset p = preset(preset_name, root);
     std::filesystem::create_directories(p.out_dir);
     if (*table_cmd) return table(p);
     if (*spectrum_cmd) return spectrum(run_name(panel, seed), p);

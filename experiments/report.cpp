@@ -257,9 +257,9 @@ void one_ball(std::ostream& md, const std::string& dir) {
 
 // The paper's scaling tried as a cheap stand-in: Figure 1's drives at half the
 // depth in a quarter of the box (data/shallow/fig1), beside the paper-scale panels.
-void shallow(std::ostream& md) {
+void shallow(std::ostream& md, const std::string& root) {
   md << "## The paper's scaling at half the depth\n\n";
-  const std::string path = "data/shallow/fig1/summary.csv", full = "data/fig1/summary.csv";
+  const std::string path = root + "/shallow/fig1/summary.csv", full = root + "/fig1/summary.csv";
   if (!std::filesystem::exists(path) || !std::filesystem::exists(full)) {
     md << "Not run yet (`" << path << "` or `" << full << "` is missing).\n\n";
     return;
@@ -297,10 +297,10 @@ void shallow(std::ostream& md) {
 // cycles and core-hours the settled run needed for it (data/cost_error).
 constexpr double kQuickLambdaTolerance = 0.05;  // the tolerance of data/cost_error/converged.csv
 
-void quick_figure1(std::ostream& md, const std::string& figure) {
+void quick_figure1(std::ostream& md, const std::string& root, const std::string& figure) {
   md << "## Figure 1 at paper scale, the first cycles\n\n";
-  const std::string quick = "data/quick/fig1/summary.csv", full = "data/fig1/summary.csv";
-  const std::string converged = "data/cost_error/converged.csv";
+  const std::string quick = root + "/quick/fig1/summary.csv", full = root + "/fig1/summary.csv";
+  const std::string converged = root + "/cost_error/converged.csv";
   if (!std::filesystem::exists(quick) || !std::filesystem::exists(full)) {
     md << "Not run yet (`" << quick << "` or `" << full << "` is missing).\n\n";
     return;
@@ -360,12 +360,18 @@ void quick_figure1(std::ostream& md, const std::string& figure) {
 int main(int argc, char** argv) {
   CLI::App app{"report: the reproduction report, from data/"};
   std::string preset = "paper";
-  app.add_option("--preset", preset, "paper (paper/report.md) or quick (data/quick/report.md)")
+  app.add_option("--preset", preset, "paper (paper/report.md) or quick (ROOT/quick/report.md)")
       ->check(CLI::IsMember({"paper", "quick"}));
+  std::string root = "data";
+  app.add_option("--root", root, "the data tree to read (default data, the committed results; make all: its own "
+                                 "tree, whose report is ROOT/report.md beside ROOT/figures)");
   CLI11_PARSE(app, argc, argv);
   try {
     const bool paper = preset == "paper";
-    const std::string out = paper ? "paper/report.md" : "data/quick/report.md";
+    // The committed report is paper/report.md, with the figures in figures/; a
+    // regenerated tree holds its own report and figures (make all).
+    const bool committed = root == "data";
+    const std::string out = !paper ? root + "/quick/report.md" : committed ? "paper/report.md" : root + "/report.md";
     std::ostringstream md;
     md << "# Reproduction report" << (paper ? "" : " (quick preset)")
        << "\n\nBizon, Shattuck, Swift, McCormick & Swinney, Phys. Rev. Lett. 80, 57 (1998). Written by "
@@ -380,30 +386,37 @@ int main(int argc, char** argv) {
             "pattern's class takes far longer (the last column of the table below gives what each settled run "
             "needed), so the classes here are shown, not judged; the paper-scale verdicts are in `paper/report.md` "
             "(`make all` regenerates them).\n\n";
-    const std::string figures = paper ? "../figures/" : "../../figures/quick/";
-    if (paper) figure1(md, "data/fig1", figures + "fig1.png");
-    else quick_figure1(md, figures + "fig1.png");
-    figure4(md, paper ? "data/fig4" : "data/quick/fig4", paper ? "data/fig1" : "data/quick/fig1", figures + "fig4.png");
+    const std::string figures = !paper ? "../../figures/quick/" : committed ? "../figures/" : "figures/";
+    if (paper) figure1(md, root + "/fig1", figures + "fig1.png");
+    else quick_figure1(md, root, figures + "fig1.png");
+    figure4(md, root + (paper ? "/fig4" : "/quick/fig4"), root + (paper ? "/fig1" : "/quick/fig1"), figures + "fig4.png");
     if (paper) {
-      verdicts(md, "Figure 2: the wavelength against f* at two depths", "data/fig2",
+      verdicts(md, "Figure 2: the wavelength against f* at two depths", root + "/fig2",
                "λ* = λ/H at Γ = 3 for N = 2.71 and 5.42 in L = 100 D (`configs/sweeps/fig2.toml`; `make fig2` redraws "
                "it from the recorded points, `make fig2-run` runs those not yet recorded). The statements and their "
                "tolerances, fixed before the runs, are in `experiments/fig2.cpp`.");
       md << "![Figure 2](" << figures << "fig2.png)\n\n";
-      one_ball(md, "data/one_ball");
-      verdicts(md, "The onset of f/2 patterns, Γc", "data/gamma_c",
+      verdicts(md, "The fit of ε", root + "/eps_fit",
+               "The high-speed restitution ε stepped from 0.5 to 0.8 at the paper's fit point, Γ = 3, f* = 0.205, "
+               "N = 2.71 in L = 100 D (`configs/sweeps/eps_fit.toml`; `make eps-fit`, `make eps-fit-run`). The "
+               "statements and their tolerances are in `experiments/eps_fit.cpp`.");
+      one_ball(md, root + "/one_ball");
+      verdicts(md, "The onset of f/2 patterns, Γc", root + "/gamma_c",
                "Γ ramped up from a flat layer and back down at f* = 0.3, 0.44 and 0.6, each step from the final "
                "state of the last (`configs/sweeps/gamma_c.toml`; `make gamma-c`, `make gamma-c-run`), beside the "
                "one-ball model's marginal Γ.");
-      shallow(md);
-      embedded(md, "Regularisations", "data/regularisation/summary.txt",
+      verdicts(md, "Panel (f) reached by hysteresis", root + "/panel_f",
+               "Γ stepped down to 5.79 from above the f/4 onset and up to it from below, at f* = 0.47 "
+               "(`configs/sweeps/panel_f.toml`; `make panel-f`, `make panel-f-run`).");
+      shallow(md, root);
+      embedded(md, "Regularisations", root + "/regularisation/summary.txt",
                "Scene (b)'s drive at reduced scale under each rebound floor and TC setting, beside a second seed "
                "(`scripts/regularisation-study`),");
-      embedded(md, "Speed", "data/bench/engine_bench.txt",
+      embedded(md, "Speed", root + "/bench/engine_bench.txt",
                "Figure 1 scene (b) at full size after a warm-up (`make bench-b`); the target is at most 7 s per cycle,");
     } else {
-      one_ball(md, "data/quick/one_ball");
-      verdicts(md, "Figure 2 at paper scale (committed)", "data/fig2",
+      one_ball(md, root + "/quick/one_ball");
+      verdicts(md, "Figure 2 at paper scale (committed)", root + "/fig2",
                "The committed verdicts of Figure 2 (`make fig2`; see `paper/report.md`).");
     }
     std::filesystem::create_directories(std::filesystem::path(out).parent_path());

@@ -66,3 +66,10 @@ add_dependencies(all_tests ${verify_drivers})
 add_test(NAME verify_detects_a_changed_result
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(verify_detects_a_changed_result PROPERTIES LABELS "fast;sanitize")
+
+# make compare (experiments/compare.cpp) on a copy of the committed tree and on
+# one with a changed wavelength and verdict.
+add_dependencies(all_tests compare)
+add_test(NAME compare_names_what_differs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(compare_names_what_differs PROPERTIES LABELS "fast;sanitize")
