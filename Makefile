@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps drivers test verify figures compare fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare paper fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -25,6 +25,15 @@ test: build
 # alone (no simulation; seconds): fails if any differs from what is committed.
 verify: build
 	scripts/verify $(BUILD)
+
+# The reproduction paper, paper/reproduction.pdf: its numbers from the data
+# (build/experiments/paper_tex writes paper/generated.tex), then LaTeX. Installs
+# LaTeX first (scripts/install-deps --paper).
+paper: drivers
+	@scripts/install-deps --paper
+	$(BIN)/paper_tex --root $(DATA)
+	cd paper && latexmk -pdf -interaction=nonstopmode -halt-on-error -silent reproduction.tex
+	cd paper && latexmk -c reproduction.tex
 
 # Every figure redrawn from the committed data (seconds).
 figures:
@@ -146,7 +155,7 @@ fig1-quick-panels:
 	gnuplot -e "data='data/quick/fig1'; out='figures/quick/fig1'" figures/fig1.gp
 
 # The claim drivers and the runner, without the tests and benchmarks.
-DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare
+DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex
 drivers: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target $(DRIVERS)
