@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps drivers test verify figures compare paper fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare paper fss fig4-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -26,13 +26,15 @@ test: build
 verify: build
 	scripts/verify $(BUILD)
 
-# The reproduction paper, paper/reproduction.pdf: its numbers from the data
-# (build/experiments/paper_tex writes paper/generated.tex), then LaTeX. Installs
-# LaTeX first (scripts/install-deps --paper).
+# The reproduction paper, paper/reproduction.pdf, of the committed data: its
+# numbers from data/ (build/experiments/paper_tex writes paper/generated.tex),
+# then LaTeX, dated by the last commit so that the same sources give the same
+# file. Installs LaTeX first (scripts/install-deps --paper).
 paper: drivers
 	@scripts/install-deps --paper
-	$(BIN)/paper_tex --root $(DATA)
-	cd paper && latexmk -pdf -interaction=nonstopmode -halt-on-error -silent reproduction.tex
+	$(BIN)/paper_tex --root data
+	cd paper && SOURCE_DATE_EPOCH=$$(git log -1 --format=%ct 2>/dev/null || echo 0) FORCE_SOURCE_DATE=1 \
+	  latexmk -pdf -interaction=nonstopmode -halt-on-error -silent reproduction.tex
 	cd paper && latexmk -c reproduction.tex
 
 # Every figure redrawn from the committed data (seconds).
@@ -107,22 +109,23 @@ figures_of = $(if $(filter data,$(1)),figures,$(1)/figures)
 # will run and its measured cost (scripts/plan-all); then the report of OUT
 # (OUT/report.md) and make compare.
 all: drivers
-	@scripts/plan-all $(OUT) $(JOBS)
+	@BUILD=$(BUILD) scripts/plan-all $(OUT) $(JOBS)
 	@$(MAKE) --no-print-directory fig1
-	@$(MAKE) --no-print-directory fig4
+	@$(MAKE) --no-print-directory fig4-run
 	@$(MAKE) --no-print-directory fig2-run
 	@$(MAKE) --no-print-directory eps-fit-run
 	@$(MAKE) --no-print-directory gamma-c-run
 	@$(MAKE) --no-print-directory panel-f-run
 	$(BIN)/cost_error --data $(OUT) > /dev/null
 	$(BIN)/one_ball --out $(OUT)/one_ball > /dev/null
+	$(BIN)/fss --root $(OUT)
 	$(BIN)/report --root $(OUT)
 	@$(MAKE) --no-print-directory compare
 
 # The regenerated tree beside the committed one, claim by claim, with each
 # claim's tolerance (experiments/compare.cpp): statistics and verdicts, not bits.
 compare: drivers
-	$(BIN)/compare --committed data --regenerated $(OUT)
+	$(BIN)/compare --committed $(DATA) --regenerated $(OUT)
 
 # Figure 1: each panel runs until settled (experiments/fig1.cpp) into OUT, JOBS
 # at a time, then the table and the figure.
@@ -155,7 +158,7 @@ fig1-quick-panels:
 	gnuplot -e "data='data/quick/fig1'; out='figures/quick/fig1'" figures/fig1.gp
 
 # The claim drivers and the runner, without the tests and benchmarks.
-DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex
+DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex fss
 drivers: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target $(DRIVERS)
@@ -164,13 +167,17 @@ drivers: deps
 report: drivers
 	$(BIN)/report --preset paper --root $(DATA)
 
-# Figure 4 and t_d, t_g: the layer's flights in panels (a), (b) and (g), run
-# into OUT if they are not there yet.
+# Figure 4 and t_d, t_g: the layer's flights in panels (a), (b) and (g). fig4
+# redraws it from the panels of DATA (seconds); fig4-run runs those panels into
+# OUT first, where they are not there yet (hours), then draws OUT's.
 fig4: drivers
+	$(BIN)/fig4 --from $(DATA)/fig1 --out $(DATA)/fig4
+	@mkdir -p $(call figures_of,$(DATA))
+	gnuplot -e "data='$(DATA)/fig4'; out='$(call figures_of,$(DATA))/fig4'" figures/fig4.gp
+
+fig4-run: drivers
 	@$(MAKE) --no-print-directory -j $(JOBS) fig1-paper-a fig1-paper-b fig1-paper-g
-	$(BIN)/fig4 --from $(OUT)/fig1 --out $(OUT)/fig4
-	@mkdir -p $(call figures_of,$(OUT))
-	gnuplot -e "data='$(OUT)/fig4'; out='$(call figures_of,$(OUT))/fig4'" figures/fig4.gp
+	@$(MAKE) --no-print-directory fig4 DATA=$(OUT)
 
 fig4-quick: drivers
 	@$(MAKE) --no-print-directory fig1-quick-panels
@@ -208,6 +215,11 @@ eps-fit-run: drivers
 cost-error: drivers
 	$(BIN)/cost_error --data $(DATA)
 
+# The square-stripe crossover at Gamma = 3 from the recorded points of DATA
+# (experiments/fss.cpp; seconds, no runs of its own).
+fss: drivers
+	$(BIN)/fss --root $(DATA)
+
 # The onset of f/2 patterns (experiments/gamma_c.cpp): Gamma ramped up and down
 # at three f* (configs/sweeps/gamma_c.toml). gamma-c reprints the verdict from
 # the recorded steps of DATA (seconds); gamma-c-run runs the ramps into OUT (hours).
@@ -228,11 +240,12 @@ panel-f-run: drivers
 
 # The transition claims gamma-c, fss, gamma-c2 and fss2 on the one-ball model of
 # the paper's heuristics (experiments/one_ball.cpp): builds only its driver and
-# runs in milliseconds; writes DATA/one_ball/summary.csv and flights.csv.
+# runs in milliseconds; writes OUT/one_ball/summary.csv and flights.csv (the
+# committed ones with OUT=data).
 one-ball: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target one_ball
-	$(BIN)/one_ball --out $(DATA)/one_ball
+	$(BIN)/one_ball --out $(OUT)/one_ball
 
 fig1-paper-%:
 	$(BIN)/fig1 run $* --preset paper --root $(OUT)

@@ -100,8 +100,8 @@ int verdict(const Sweep& sweep) {
   v << "epsilon = 0.7 matches the experiment's lambda,in Figure 2 only," << ours << ','
     << (fitted == by_epsilon.end() ? "" : number_or_empty(fitted->second.spread))
     << ",,not decided (the experiment's value is not in the text)," << core_hours << '\n';
-  std::printf("epsilon = 0.7: lambda %s D; the experiment's value is drawn in Figure 2 only: not decided\n",
-              ours.c_str());
+  std::printf("epsilon = 0.7: lambda %s%s; the experiment's value is drawn in Figure 2 only: not decided\n",
+              ours.c_str(), fitted == by_epsilon.end() || fitted->second.pattern == "flat" ? "" : " D");
   write_text_atomically(sweep.out_dir + "/verdict.csv", v.str());
   return 0;
 }

@@ -169,7 +169,8 @@ int run_panel(const std::string& scene_panel, const Preset& p, const std::string
                        .chunk_cycles = chunk_cycles,
                        .run_on_to = run_on_to,
                        .provenance = join(p.out_dir, "panel_" + panel + ".provenance"),
-                       .command = command};
+                       .command = command,
+                       .row = join(p.out_dir, "panel_" + panel + ".row.csv")};
   const PointRun point = run_point(plan, simulate);
   const PanelOutputs out = write_panel(panel, scene, point.record, point.verdict, point.run, point.diagnostics, p);
   write_text_atomically(join(p.out_dir, "panel_" + panel + ".row.csv"), out.row_header + "\n" + out.row + "\n");

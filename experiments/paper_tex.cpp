@@ -25,7 +25,8 @@ using namespace granular;
 namespace {
 
 // Text for LaTeX: its special characters escaped, and the few non-ASCII
-// symbols the data use set in math.
+// symbols the data use set in math; any other non-ASCII character is refused
+// (named), not passed to pdflatex.
 std::string tex(const std::string& text) {
   static const std::vector<std::pair<std::string, std::string>> symbols = {
       {"λ", "$\\lambda$"}, {"Γ", "$\\Gamma$"}, {"ε", "$\\varepsilon$"}, {"μ", "$\\mu$"}, {"±", "$\\pm$"},
@@ -43,6 +44,8 @@ std::string tex(const std::string& text) {
       }
     if (matched) continue;
     const char c = text[i++];
+    if (static_cast<unsigned char>(c) >= 0x80)  // a symbol pdflatex would stop at: map it above
+      throw std::runtime_error("no LaTeX for the character at byte " + std::to_string(i - 1) + " of '" + text + "'");
     switch (c) {
       case '\\': out += "\\textbackslash{}"; break;
       case '&': case '%': case '$': case '#': case '_': case '{': case '}': out += std::string("\\") + c; break;
@@ -76,8 +79,8 @@ void figure1(std::ostream& out, const std::string& root) {
   const CsvTable ours = have ? CsvTable::read(path) : paper;
   for (std::size_t p = 0; p < paper.rows(); ++p) {
     const std::string panel = paper.cell(p, "panel");
-    rows << panel << " & " << paper.cell(p, "gamma") << " & " << paper.cell(p, "f_star") << " & "
-         << paper.cell(p, "pattern") << ", " << tex(paper.cell(p, "period")) << " & ";
+    rows << tex(panel) << " & " << tex(paper.cell(p, "gamma")) << " & " << tex(paper.cell(p, "f_star")) << " & "
+         << tex(paper.cell(p, "pattern")) << ", " << tex(paper.cell(p, "period")) << " & ";
     std::size_t r = ours.rows();
     for (std::size_t k = 0; have && k < ours.rows(); ++k)
       if (ours.cell(k, "panel") == panel) r = k;
@@ -90,8 +93,8 @@ void figure1(std::ostream& out, const std::string& root) {
                     (paper.cell(p, "pattern") == "flat" || ours.cell(r, "period") == paper.cell(p, "period"));
     judged += settled;
     reproduced += settled && ok;
-    rows << ours.cell(r, "pattern") << ", " << tex(ours.cell(r, "period")) << " & "
-         << cell_or_dash(ours, r, "lambda_star", 2) << " & " << ours.cell(r, "cycles") << " & "
+    rows << tex(ours.cell(r, "pattern")) << ", " << tex(ours.cell(r, "period")) << " & "
+         << cell_or_dash(ours, r, "lambda_star", 2) << " & " << tex(ours.cell(r, "cycles")) << " & "
          << fixed(ours.number(r, "wall_s") / 3600.0, 1) << " & "
          << (!settled ? "not settled" : ok ? "\\textbf{reproduced}" : "differs") << " \\\\\n";
   }
@@ -107,7 +110,7 @@ void figure4(std::ostream& out, const std::string& root) {
   if (std::filesystem::exists(path)) {
     const CsvTable t = CsvTable::read(path);
     for (std::size_t r = 0; r < t.rows(); ++r)
-      rows << t.cell(r, "panel") << " & " << t.cell(r, "flights") << " & " << cell_or_dash(t, r, "td_over_T", 3)
+      rows << tex(t.cell(r, "panel")) << " & " << tex(t.cell(r, "flights")) << " & " << cell_or_dash(t, r, "td_over_T", 3)
            << " & " << cell_or_dash(t, r, "tg_over_T", 3) << " & " << cell_or_dash(t, r, "periods_between_collisions", 2)
            << " & " << cell_or_dash(t, r, "paper_td_over_T", 2) << " \\\\\n";
   } else {
@@ -121,7 +124,8 @@ std::string commits(const std::string& summary) {
   if (!std::filesystem::exists(summary)) return "---";
   const CsvTable t = CsvTable::read(summary);
   std::set<std::string> all;
-  for (std::size_t r = 0; t.has("commit") && r < t.rows(); ++r) all.insert(t.cell(r, "commit").substr(0, 7));
+  for (std::size_t r = 0; t.has("commit") && r < t.rows(); ++r)
+    if (!t.cell(r, "commit").empty()) all.insert(tex(t.cell(r, "commit").substr(0, 7)));
   std::string text;
   for (const std::string& c : all) text += (text.empty() ? "" : ", ") + std::string("\\texttt{") + c + "}";
   return text.empty() ? "---" : text;
@@ -130,7 +134,7 @@ std::string commits(const std::string& summary) {
 void claims(std::ostream& out, const std::string& root) {
   std::ostringstream rows;
   for (const auto& [claim, title] : std::vector<std::pair<std::string, std::string>>{
-           {"fig2", "Figure 2"}, {"eps_fit", "fit of $\\varepsilon$"}, {"gamma_c", "onset $\\Gamma_c$"},
+           {"fig2", "Figure 2"}, {"eps_fit", "fit of $\\varepsilon$"}, {"fss", "$f^*_{ss}$"}, {"gamma_c", "onset $\\Gamma_c$"},
            {"panel_f", "panel (f)"}}) {
     const std::string path = root + "/" + claim + "/verdict.csv";
     if (!std::filesystem::exists(path)) {

@@ -319,7 +319,8 @@ void quick_figure1(std::ostream& md, const std::string& root, const std::string&
         class_cost[c.cell(r, "panel")] = c.cell(r, "class_cycles") + " cycles, " +
                                          fixed(c.number(r, "class_core_hours"), 1) + " core-hours";
   }
-  md << "The paper's scenes (P = 60000, L = 100 D; `configs/quick/`) from the fresh layer for their first cycles "
+  const std::string size = q.rows() ? "P = " + q.cell(0, "particles") + ", L = " + q.cell(0, "box") + " D; " : "";
+  md << "The paper's scenes (" << size << "`configs/quick/`) from the fresh layer for their first cycles "
         "(`fig1 run PANEL --preset quick`), from `" << quick << "`, beside the settled paper-scale run of the same "
         "scene and seed (`" << full << "`) and the paper (`paper/fig1_expected.csv`). A wavelength *agrees* when "
         "λ* is within " << fixed(100.0 * kQuickLambdaTolerance, 0) << " % of the settled run's; the class is shown, "
@@ -401,6 +402,10 @@ int main(int argc, char** argv) {
                "N = 2.71 in L = 100 D (`configs/sweeps/eps_fit.toml`; `make eps-fit`, `make eps-fit-run`). The "
                "statements and their tolerances are in `experiments/eps_fit.cpp`.");
       one_ball(md, root + "/one_ball");
+      verdicts(md, "The crossover from squares to stripes, f*_ss", root + "/fss",
+               "The class at Γ = 3 against f* at each depth, from the recorded points of the Figure 2 sweep and the "
+               "settled Figure 1 panels (`experiments/fss.cpp`, `make fss`; its points in `" + root +
+                   "/fss/summary.csv`), beside the one-ball model's f*_ss above.");
       verdicts(md, "The onset of f/2 patterns, Γc", root + "/gamma_c",
                "Γ ramped up from a flat layer and back down at f* = 0.3, 0.44 and 0.6, each step from the final "
                "state of the last (`configs/sweeps/gamma_c.toml`; `make gamma-c`, `make gamma-c-run`), beside the "

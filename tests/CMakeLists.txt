@@ -61,7 +61,7 @@ set_tests_properties(citation_version PROPERTIES LABELS "fast;sanitize")
 # make verify recomputes every summary, verdict and the report from the
 # committed data with these drivers; the test checks that it passes the
 # committed tree and fails on a changed verdict and a changed report.
-set(verify_drivers fig1 fig4 cost_error one_ball fig2 eps_fit gamma_c panel_f report same_result paper_tex)
+set(verify_drivers fig1 fig4 cost_error one_ball fig2 eps_fit gamma_c panel_f report same_result paper_tex fss)
 add_dependencies(all_tests ${verify_drivers})
 add_test(NAME verify_detects_a_changed_result
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

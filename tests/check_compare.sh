@@ -9,8 +9,11 @@ compare="$(cd "$2" && pwd)/experiments/compare"
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cd "$source_dir"
-mkdir -p "$scratch/regenerated"
-cp -r data/fig1 data/fig4 data/one_ball data/fig2 "$scratch/regenerated/"
+# The files compare reads, committed ones only (not the runs in progress beside them).
+for file in fig1/summary.csv fig4/tgtd.csv one_ball/summary.csv fig2/verdict.csv; do
+  mkdir -p "$scratch/regenerated/$(dirname "$file")"
+  cp "data/$file" "$scratch/regenerated/$file"
+done
 
 if ! "$compare" --committed data --regenerated "$scratch/regenerated" > "$scratch/same.log"; then
   cat "$scratch/same.log"; echo "check_compare: a copy of the committed tree does not compare the same"; exit 1
@@ -20,7 +23,8 @@ grep -q " 0 different" "$scratch/same.log" || { cat "$scratch/same.log"; echo "c
 # Panel (b)'s lambda* 20 % longer, and Figure 2's first verdict flipped.
 awk -F, -v OFS=, '/^#/ { print; next } !h { for (i = 1; i <= NF; ++i) if ($i == "lambda_star") c = i; h = 1; print; next }
   $1 == "b" { $c = $c * 1.2 } { print }' data/fig1/summary.csv > "$scratch/regenerated/fig1/summary.csv"
-sed -i '0,/,differs,/s//,agrees,/; t; 0,/,agrees,/s//,differs,/' "$scratch/regenerated/fig2/verdict.csv"
+awk '!done && /,differs,/ { sub(/,differs,/, ",agrees,"); done = 1 } !done && /,agrees,/ { sub(/,agrees,/, ",differs,"); done = 1 } { print }' \
+  data/fig2/verdict.csv > "$scratch/regenerated/fig2/verdict.csv"
 if "$compare" --committed data --regenerated "$scratch/regenerated" > "$scratch/changed.log"; then
   cat "$scratch/changed.log"; echo "check_compare: a changed tree compares the same"; exit 1
 fi

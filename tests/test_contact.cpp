@@ -514,7 +514,8 @@ TEST(ResolveContact, ElasticFlagGivesNoTangentialImpulseAndConservesEnergy) {
     ContactBody one = solid_sphere(1.01, true, random3(), random3());
     ContactBody two = k % 4 == 0 ? ContactBody{random3(), Vec3::Zero(), 0.0, 0.0, 0.0}  // the plate
                                  : solid_sphere(0.99, true, random3(), random3());
-    if (contact_velocity(one, two, n).dot(n) >= 0.0) one.velocity -= 5.0 * n;  // approaching
+    // Approaching: the normal contact velocity made -1 where it was not negative.
+    if (const double un = contact_velocity(one, two, n).dot(n); un >= 0.0) one.velocity -= (un + 1.0) * n;
     const Vec3 u = contact_velocity(one, two, n), w1 = one.spin, w2 = two.spin;
     const double energy = kinetic_energy(one) + kinetic_energy(two);
     const double relative_speed = (one.velocity - two.velocity).norm();

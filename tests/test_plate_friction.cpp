@@ -20,10 +20,12 @@ struct Bounce {
   Vec3 before, after, spin;  // velocity just before and after, spin after
 };
 
-// The ball starts 1e-3 D above a still plate, moving at (vx, 0, vz), without spin.
-Bounce first_plate_contact(double vx, double vz) {
+// The ball starts 1e-3 D above a still plate, moving at (vx, 0, vz), spinning at wy about y.
+Bounce first_plate_contact(double vx, double vz, double wy = 0.0) {
   Scene s = testing::small_scene(1, 40.0, 0.0, 0.3);
-  Simulation sim(s, {testing::sphere(Vec3(20.0, 20.0, 0.5 + 1e-3), Vec3(vx, 0.0, vz))});
+  Particle ball = testing::sphere(Vec3(20.0, 20.0, 0.5 + 1e-3), Vec3(vx, 0.0, vz));
+  ball.spin = Vec3(0.0, wy, 0.0);
+  Simulation sim(s, {ball});
   while (sim.counts().plate == 0) {
     EXPECT_LT(sim.counts().all(), 1000u) << "no plate contact";
     if (sim.counts().all() >= 1000u) return {};
@@ -55,6 +57,20 @@ TEST(PlateFriction, ASlowSidewaysBallSticksAndLeavesWithMinusBeta0OfItsContactVe
   EXPECT_NEAR(b.spin.x(), 0.0, 1e-15);
   EXPECT_NEAR(b.spin.z(), 0.0, 1e-15);
   EXPECT_NEAR(b.after.y(), 0.0, 1e-15);
+}
+
+// Backspin larger than the roll: the contact point moves backwards (u_t = 1 - 0.5 * 4 = -1),
+// so the impulse pushes the ball forwards and the spin falls, and the sign of the spin's
+// part of the contact velocity is tested too.
+TEST(PlateFriction, ABallWithBackspinSticksAndItsContactPointReverses) {
+  const Bounce b = first_plate_contact(1.0, -2.0, 4.0);
+  ASSERT_GT(b.t, 0.0);
+  const double R = 0.5, inertia = 0.1;
+  const double u_t = 1.0 - R * 4.0;  // -1
+  EXPECT_NEAR(b.after.x() - R * b.spin.y(), -0.35 * u_t, 1e-12);
+  const double J_t = -(1.0 / 3.5) * 1.35 * u_t;  // +0.386: forwards
+  EXPECT_NEAR(b.after.x(), 1.0 + J_t, 1e-12);
+  EXPECT_NEAR(b.spin.y(), 4.0 - R * J_t / inertia, 1e-12);
 }
 
 TEST(PlateFriction, AFastSidewaysBallSlidesWithMuTimesTheNormalImpulse) {

@@ -171,6 +171,22 @@ TEST(Sweep, RunsAPointRecordsItsRowAndAResumedPointEndsAsAnUninterruptedOne) {
   EXPECT_FALSE(a.empty());
 }
 
+// A fresh clone holds a point's row but not its checkpoint: running it again
+// from cycle 0 would replace the finished row with partial ones as it goes, so
+// it is refused, and the row is left as it was.
+TEST(Sweep, ARowWithoutItsCheckpointIsNotRunAgainFromTheStart) {
+  const SweepFiles f;
+  Sweep s = load_sweep(f.sweep, "paper", f.dir.str("out"));
+  ASSERT_EQ(run_sweep_point(s, 0, true, "test"), 0);
+  const PointPaths paths = point_paths(s, s.points[0]);
+  const std::string row = granular::testing::read_text(paths.row);
+  std::filesystem::remove(checkpoint_path(paths.folder));
+  s.points[0].scene.cycles = 6;  // a longer cap: the point is no longer recorded
+  EXPECT_THROW(run_sweep_point(s, 0, true, "test"), std::runtime_error);
+  EXPECT_EQ(granular::testing::read_text(paths.row), row);
+  EXPECT_FALSE(std::filesystem::exists(checkpoint_path(paths.folder)));
+}
+
 TEST(Sweep, SummaryHoldsTheRecordedRowsAndListsTheOthers) {
   const SweepFiles f;
   const Sweep s = load_sweep(f.sweep, "quick", f.dir.str("out"));
@@ -243,6 +259,7 @@ std::string eps_fit_verdict(const std::vector<std::pair<std::string, std::string
 TEST(Sweep, EpsFitVerdictDecidesTheDropFromTheRecordedWavelengths) {
   const auto drop_row = [](const std::string& verdict) {
     const auto at = verdict.find("lambda falls by 30 %");
+    if (at == std::string::npos) return std::string("(no such row in: ") + verdict + ")";
     return verdict.substr(at, verdict.find('\n', at) - at);
   };
   EXPECT_NE(drop_row(eps_fit_verdict({{"0.5", "yes,100,300,squares,20,0.5,7.4"}, {"0.8", "no,300,300,stripes,14,0.5,5.2"}}))

@@ -74,6 +74,10 @@ PointRun run_point(const PointPlan& plan, bool simulate) {
   if (simulate) lock.emplace(plan.folder);
   const std::string cp = checkpoint_path(plan.folder);
   if (!simulate && !std::filesystem::exists(cp)) throw std::runtime_error(plan.name + " has not been run yet");
+  if (simulate && !std::filesystem::exists(cp) && !plan.row.empty() && std::filesystem::exists(plan.row))
+    throw std::runtime_error(plan.name + " is recorded in " + plan.row + " and its checkpoint is not in " +
+                             plan.folder + ": a run from cycle 0 would replace that row as it goes; run it into "
+                             "another tree (--root), or remove the row to start it again");
   PointRun out(open_layer_record(scene, cp, true));
   LayerRecord& record = out.record;
   RunRecord& run = out.run;

@@ -34,6 +34,11 @@ struct PointPlan {
   // and one when it ends: command, cycles, wall and CPU times, the verdict.
   std::string provenance;  // "": none
   std::string command;     // as typed, for those lines
+  // The point's row of results, written by its caller after each session. A
+  // run that would start from cycle 0 while this row exists (its checkpoint
+  // gone, as in a fresh clone of committed results) is refused: it would
+  // replace a finished row with a partial one as it goes.
+  std::string row;  // "": none
 };
 
 struct PointRun {

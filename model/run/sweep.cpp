@@ -299,7 +299,8 @@ int run_sweep_point(const Sweep& sweep, std::size_t index, bool simulate, const 
                        .folder = paths.folder,
                        .settle = sweep.settle,
                        .provenance = paths.provenance,
-                       .command = command};
+                       .command = command,
+                       .row = paths.row};
   const PointRun run = run_point(plan, simulate);
   const Scene& scene = pt.scene;
   const std::vector<CycleState> states = cycle_states(run.record, scene.particles);
