@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps drivers test verify figures compare paper fss fig4-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare paper fss fig4-run mu mu-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -114,6 +114,7 @@ all: drivers
 	@$(MAKE) --no-print-directory fig4-run
 	@$(MAKE) --no-print-directory fig2-run
 	@$(MAKE) --no-print-directory eps-fit-run
+	@$(MAKE) --no-print-directory mu-run
 	@$(MAKE) --no-print-directory gamma-c-run
 	@$(MAKE) --no-print-directory panel-f-run
 	$(BIN)/cost_error --data $(OUT) > /dev/null
@@ -158,7 +159,7 @@ fig1-quick-panels:
 	gnuplot -e "data='data/quick/fig1'; out='figures/quick/fig1'" figures/fig1.gp
 
 # The claim drivers and the runner, without the tests and benchmarks.
-DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex fss
+DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex fss mu
 drivers: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target $(DRIVERS)
@@ -209,6 +210,15 @@ eps-fit: drivers
 
 eps-fit-run: drivers
 	$(BIN)/eps_fit run --jobs $(JOBS) --root $(OUT)
+
+# The friction sensitivity (experiments/mu.cpp, configs/sweeps/mu.toml): mu
+# reprints the verdict from the recorded points of DATA (seconds); mu-run runs
+# mu = 0, 0.25, 0.5, 0.75 at Gamma = 3, f* = 0.534, N = 5.42 into OUT (hours).
+mu: drivers
+	$(BIN)/mu verdict --root $(DATA)
+
+mu-run: drivers
+	$(BIN)/mu run --jobs $(JOBS) --root $(OUT)
 
 # What a wavelength costs against its error, from the per-cycle states of the
 # Figure 1 panels of DATA (experiments/cost_error.cpp; seconds).

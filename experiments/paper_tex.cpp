@@ -134,7 +134,7 @@ std::string commits(const std::string& summary) {
 void claims(std::ostream& out, const std::string& root) {
   std::ostringstream rows;
   for (const auto& [claim, title] : std::vector<std::pair<std::string, std::string>>{
-           {"fig2", "Figure 2"}, {"eps_fit", "fit of $\\varepsilon$"}, {"fss", "$f^*_{ss}$"}, {"gamma_c", "onset $\\Gamma_c$"},
+           {"fig2", "Figure 2"}, {"eps_fit", "fit of $\\varepsilon$"}, {"mu", "friction $\\mu$"}, {"fss", "$f^*_{ss}$"}, {"gamma_c", "onset $\\Gamma_c$"},
            {"panel_f", "panel (f)"}}) {
     const std::string path = root + "/" + claim + "/verdict.csv";
     if (!std::filesystem::exists(path)) {

@@ -401,6 +401,10 @@ int main(int argc, char** argv) {
                "The high-speed restitution ε stepped from 0.5 to 0.8 at the paper's fit point, Γ = 3, f* = 0.205, "
                "N = 2.71 in L = 100 D (`configs/sweeps/eps_fit.toml`; `make eps-fit`, `make eps-fit-run`). The "
                "statements and their tolerances are in `experiments/eps_fit.cpp`.");
+      verdicts(md, "Friction, μ", root + "/mu",
+               "The sliding friction μ stepped from 0 to 0.75 at Γ = 3, f* = 0.534, N = 5.42 in L = 100 D "
+               "(`configs/sweeps/mu.toml`; `make mu`, `make mu-run`); statements and tolerances in "
+               "`experiments/mu.cpp`.");
       one_ball(md, root + "/one_ball");
       verdicts(md, "The crossover from squares to stripes, f*_ss", root + "/fss",
                "The class at Γ = 3 against f* at each depth, from the recorded points of the Figure 2 sweep and the "

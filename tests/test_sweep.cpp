@@ -239,6 +239,8 @@ TEST(Sweep, PanelFQuickPresetRunsBothNamedRampsEndToEnd) {
 
 TEST(Sweep, EpsFitQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_EPS_FIT_BINARY, "eps_fit", 2); }
 
+TEST(Sweep, MuQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_MU_BINARY, "mu", 2); }
+
 // The epsilon fit's verdict on hand-written rows of the paper preset's points:
 // a 30 % drop agrees, a 10 % drop differs, a flat layer has no wavelength, and
 // a point under 100 cycles does not count.
