@@ -1,6 +1,7 @@
 // granular: run a scene from a TOML file, with checkpoints and resume.
 //
 //   granular run SCENE.toml [--out DIR] [--resume | --overwrite] [--quiet] [--record]
+//                [--snapshot-phases P,... [--snapshot-every N]]   spheres for ParaView at those phases
 //                                 a folder that holds a run is refused unless --resume or --overwrite
 //   granular check SCENE.toml     every check `run` makes of the scene, and the derived parameters
 //   granular summary DIR [--from N]
@@ -14,10 +15,12 @@
 #include <filesystem>
 #include <span>
 
+#include "model/io/csv_table.hpp"
 #include "model/io/hdf5_file.hpp"
 #include "model/io/provenance.hpp"
 #include "model/run/run.hpp"
 #include "model/run/scene_file.hpp"
+#include "model/run/snapshot.hpp"
 #include "model/observe/settling.hpp"
 
 using namespace granular;
@@ -53,10 +56,35 @@ std::string floor_energy_text(double e) {
   return buffer;
 }
 
+// Snapshots for a viewer (model/run/snapshot.hpp) at chosen phases of the
+// drive, every `every` cycles: FOLDER/snapshots/cycleCCCCC_phaseP.h5 and .xdmf
+// at t = (C + P) T. A phase must fall on a sample (P S a whole number, S the
+// scene's samples_per_cycle), where the run is stopped anyway.
+struct SnapshotPlan {
+  std::vector<double> phases;  // in [0, 1); none: no snapshots
+  std::int64_t every = 1;      // cycles
+};
+
+// The sample offsets within a cycle (0 .. S-1) of the plan's phases; throws
+// naming the option when a phase is off the samples or out of [0, 1).
+std::vector<std::int64_t> snapshot_offsets(const SnapshotPlan& plan, std::int64_t S) {
+  std::vector<std::int64_t> offsets;
+  for (const double p : plan.phases) {
+    const double k = p * static_cast<double>(S);
+    if (!(p >= 0.0 && p < 1.0) || std::abs(k - std::round(k)) > 1e-9)
+      throw SceneError("option --snapshot-phases: " + number_or_empty(p) + " is not a phase in [0, 1) on the " +
+                       std::to_string(S) + " samples of a cycle (a multiple of 1/" + std::to_string(S) + ")");
+    offsets.push_back(static_cast<std::int64_t>(std::llround(k)));
+  }
+  return offsets;
+}
+
 // record_layer: keep a layer record (layer_record.hpp). A resumed run whose
 // checkpoint holds one keeps it anyway, so that a resume never drops it.
-int run(const std::string& path, const std::string& out, bool resume, bool overwrite, bool quiet, bool record_layer) {
+int run(const std::string& path, const std::string& out, bool resume, bool overwrite, bool quiet, bool record_layer,
+        const SnapshotPlan& snapshots) {
   const Scene scene = runnable_scene(path);
+  const std::vector<std::int64_t> offsets = snapshot_offsets(snapshots, scene.samples_per_cycle);
   const std::string folder = out.empty() ? std::filesystem::path(path).stem().string() : out;
   if (!quiet) print_derived(scene);
   const std::string cp = checkpoint_path(folder);
@@ -70,7 +98,19 @@ int run(const std::string& path, const std::string& out, bool resume, bool overw
   if (record_layer) {
     record.emplace(open_layer_record(scene, cp, resume));
     options.save_with_checkpoint = [&](H5File& f) { record->write(f); };
-    observe = [&](const Simulation& sim, std::int64_t sample, double t) { record->observe(sim, sample, t); };
+  }
+  if (record_layer || !offsets.empty()) {
+    if (!offsets.empty()) std::filesystem::create_directories(folder + "/snapshots");
+    const std::int64_t S = scene.samples_per_cycle;
+    observe = [&, S](const Simulation& sim, std::int64_t sample, double t) {
+      if (record) record->observe(sim, sample, t);
+      const std::int64_t cycle = sample / S, offset = sample % S;  // sample s is at t = s T / S
+      if (cycle % snapshots.every != 0 || std::find(offsets.begin(), offsets.end(), offset) == offsets.end()) return;
+      char stem[64];
+      std::snprintf(stem, sizeof stem, "/snapshots/cycle%05lld_phase%.3f", static_cast<long long>(cycle),
+                    static_cast<double>(offset) / static_cast<double>(S));
+      write_snapshot(folder + stem, sim, t);
+    };
   }
   install_stop_handlers();
   const RunResult r = run_scene(scene, options, observe);
@@ -93,8 +133,8 @@ int run(const std::string& path, const std::string& out, bool resume, bool overw
               r.diagnostics.deepest_overlap, r.final_overlap, static_cast<unsigned long long>(r.diagnostics.floor_kicks),
               floor_energy_text(r.diagnostics.floor_energy).c_str(),
               static_cast<unsigned long long>(r.diagnostics.tc_elastic));
-  std::printf("outputs in %s/: checkpoint.h5%s, cycles.csv, scene.toml\n", folder.c_str(),
-              record_layer ? " (with the layer record)" : "");
+  std::printf("outputs in %s/: checkpoint.h5%s, cycles.csv, scene.toml%s\n", folder.c_str(),
+              record_layer ? " (with the layer record)" : "", offsets.empty() ? "" : ", snapshots/");
   return r.status == RunStatus::finished ? 0 : 130;
 }
 
@@ -190,6 +230,12 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", quiet, "no progress line and no parameter summary");
   bool record_layer = false;
   run_cmd->add_flag("--record", record_layer, "record the layer and its height fields (docs/scenes.md, \"Layer record\")");
+  SnapshotPlan snapshots;
+  run_cmd->add_option("--snapshot-phases", snapshots.phases,
+                      "write the spheres for ParaView at these phases of the drive, in [0, 1) on the samples "
+                      "(HDF5 + XDMF in FOLDER/snapshots/)")
+      ->delimiter(',');
+  run_cmd->add_option("--snapshot-every", snapshots.every, "... every this many cycles")->check(CLI::PositiveNumber);
   auto* check_cmd = app.add_subcommand("check", "validate a scene file and print its derived parameters");
   check_cmd->add_option("scene", path, "scene file (TOML)")->required();
   std::int64_t from = 0;
@@ -213,7 +259,7 @@ int main(int argc, char** argv) {
       print_derived(runnable_scene(path));
       return 0;
     }
-    return run(path, out, resume, overwrite, quiet, record_layer);
+    return run(path, out, resume, overwrite, quiet, record_layer, snapshots);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "granular: %s\n", e.what());
     return 2;

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "support.hpp"
 
@@ -117,6 +118,38 @@ TEST(GranularCli, RunRefusesAFolderHoldingARunAndNamesTheFlags) {
   const Outcome summary = granular_cli(tmp, {"summary", folder});
   EXPECT_EQ(summary.status, 0) << summary.err;
   EXPECT_NE(summary.out.find("energy added"), std::string::npos) << summary.out;
+}
+
+// Snapshots at chosen phases of the drive: one HDF5 + XDMF pair per phase and
+// cycle, at t = (cycle + phase) T, from the first sample on; a phase off the
+// samples is refused naming the option.
+TEST(GranularCli, RunWritesSnapshotsAtTheChosenPhasesAndRefusesPhasesOffTheSamples) {
+  const TempFolder tmp;
+  const std::string scene = write_scene(tmp, "scene.toml");  // 1 cycle of 4 samples
+  std::string text = testing::read_text(scene);
+  text.replace(text.find("cycles = 1"), 10, "cycles = 2");
+  std::ofstream(scene) << text;
+  const std::string folder = tmp.str("run");
+  const Outcome o = granular_cli(tmp, {"run", scene, "--out", folder, "--quiet", "--snapshot-phases", "0,0.5"});
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(testing::file_names_in(folder + "/snapshots"),
+            (std::set<std::string>{"cycle00000_phase0.500.h5", "cycle00000_phase0.500.xdmf",
+                                   "cycle00001_phase0.000.h5", "cycle00001_phase0.000.xdmf",
+                                   "cycle00001_phase0.500.h5", "cycle00001_phase0.500.xdmf",
+                                   "cycle00002_phase0.000.h5", "cycle00002_phase0.000.xdmf"}));
+  const std::string xml = testing::read_text(folder + "/snapshots/cycle00001_phase0.500.xdmf");
+  EXPECT_NE(xml.find("cycle00001_phase0.500.h5:/position"), std::string::npos) << xml;
+
+  const Outcome every = granular_cli(tmp, {"run", scene, "--out", tmp.str("every"), "--quiet", "--snapshot-phases",
+                                           "0.25", "--snapshot-every", "2"});
+  ASSERT_EQ(every.status, 0) << every.err;
+  EXPECT_EQ(testing::file_names_in(tmp.str("every") + "/snapshots"),
+            (std::set<std::string>{"cycle00000_phase0.250.h5", "cycle00000_phase0.250.xdmf"}));
+
+  const Outcome off = granular_cli(tmp, {"run", scene, "--out", tmp.str("off"), "--quiet", "--snapshot-phases", "0.3"});
+  EXPECT_EQ(off.status, 2);
+  EXPECT_NE(off.err.find("--snapshot-phases"), std::string::npos) << off.err;
+  EXPECT_NE(off.err.find("1/4"), std::string::npos) << off.err;
 }
 
 }  // namespace
