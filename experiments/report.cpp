@@ -20,8 +20,10 @@
 #include <sstream>
 #include <vector>
 
+#include "model/engine/scene.hpp"
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/run/sweep.hpp"
 
 using namespace granular;
 
@@ -212,10 +214,61 @@ void embedded(std::ostream& md, const std::string& title, const std::string& pat
   md << what << " `" << path << "`:\n\n```\n" << file_text(path) << "```\n\n";
 }
 
+// What a sweep file runs, read from it (never typed): each varied key with its
+// values in order, ramps as their sequence of steps, and the base scene's
+// drive, depth and box where they are not varied.
+std::string sweep_points(const std::string& sweep_file) {
+  const Sweep s = load_sweep(sweep_file, "paper");
+  std::vector<std::string> keys;  // in order of first appearance
+  std::map<std::string, std::vector<std::string>> values;  // distinct, in order
+  for (const SweepPoint& pt : s.points)
+    for (const auto& [key, value] : pt.values) {
+      if (!values.count(key)) keys.push_back(key);
+      auto& v = values[key];
+      if (std::find(v.begin(), v.end(), value) == v.end()) v.push_back(value);
+    }
+  std::ostringstream text;
+  text << "Its points (`" << sweep_file << "`, " << s.points.size() << " in all): ";
+  for (const std::string& key : keys) {
+    text << "`" << key << "` ";
+    for (std::size_t k = 0; k < values[key].size(); ++k) text << (k ? ", " : "") << values[key][k];
+    text << "; ";
+  }
+  // A ramp: the steps of the first one, in order, by the key that changes.
+  for (const SweepPoint& pt : s.points) {
+    if (!pt.continues_from.empty()) continue;
+    std::vector<const SweepPoint*> chain{&pt};
+    for (bool more = true; more;) {
+      more = false;
+      for (const SweepPoint& next : s.points)
+        if (next.continues_from == chain.back()->name) chain.push_back(&next), more = true;
+    }
+    if (chain.size() < 2) continue;
+    for (std::size_t i = 0; i < chain[0]->values.size(); ++i)
+      if (chain[0]->values[i].second != chain[1]->values[i].second) {
+        text << "each ramp steps `" << chain[0]->values[i].first << "` through";
+        for (const SweepPoint* step : chain) text << " " << step->values[i].second;
+        text << ", each step from the final state of the one before; ";
+      }
+    break;
+  }
+  const Scene& base = s.points.front().scene;
+  const auto fixed_by_base = [&](const std::string& key) { return !values.count(key); };
+  text << "the base scene sets";
+  if (fixed_by_base("drive.gamma")) text << " Γ = " << number_or_empty(base.gamma) << ",";
+  if (fixed_by_base("drive.f_star")) text << " f* = " << number_or_empty(base.f_star) << ",";
+  if (fixed_by_base("layer.depth") && fixed_by_base("layer.particles")) text << " N = " << fixed(base.depth(), 2) << ",";
+  if (fixed_by_base("layer.box")) text << " L = " << number_or_empty(base.box) << " D,";
+  text << " and a cap of " << base.cycles << " cycles.";
+  return text.str();
+}
+
 // A claim's verdict.csv (statement, paper, ours, uncertainty, tolerance,
-// verdict, ..., cost_core_hours) as a table, with the make target that rewrites it.
-void verdicts(std::ostream& md, const std::string& title, const std::string& dir, const std::string& what) {
-  md << "## " << title << "\n\n" << what << "\n\n";
+// verdict, ..., cost_core_hours) as a table, with the make target that rewrites
+// it and, for a sweep, what the sweep file runs.
+void verdicts(std::ostream& md, const std::string& title, const std::string& dir, const std::string& what,
+              const std::string& sweep_file = "") {
+  md << "## " << title << "\n\n" << what << (sweep_file.empty() ? "" : " " + sweep_points(sweep_file)) << "\n\n";
   const std::string path = dir + "/verdict.csv";
   if (!std::filesystem::exists(path)) {
     md << "Not run yet (`" << path << "` is missing).\n\n";
@@ -265,7 +318,11 @@ void shallow(std::ostream& md, const std::string& root) {
     return;
   }
   const CsvTable s = CsvTable::read(path), f = CsvTable::read(full);
-  md << "Figure 1's (Gamma, f*) at N = 2.71 in L = 50 D (7505 spheres; `fig1 run PANEL --preset shallow`), from `"
+  Scene shallow_scene;  // its depth from the rows' particles and box
+  shallow_scene.particles = s.rows() ? static_cast<std::int64_t>(s.number(0, "particles")) : 0;
+  shallow_scene.box = s.rows() ? s.number(0, "box") : 0.0;
+  md << "Figure 1's (Gamma, f*) at N = " << fixed(shallow_scene.depth(), 2) << " in L = " << number_or_empty(shallow_scene.box)
+     << " D (" << shallow_scene.particles << " spheres; `fig1 run PANEL --preset shallow`), from `"
      << path << "`, beside the paper-scale panels of `" << full << "`. The class is kept where the two agree:\n\n"
      << "| panel | shallow: class | λ* | cycles | s/cycle | paper scale: class | λ* | s/cycle | class kept |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
@@ -393,30 +450,32 @@ int main(int argc, char** argv) {
     figure4(md, root + (paper ? "/fig4" : "/quick/fig4"), root + (paper ? "/fig1" : "/quick/fig1"), figures + "fig4.png");
     if (paper) {
       verdicts(md, "Figure 2: the wavelength against f* at two depths", root + "/fig2",
-               "λ* = λ/H at Γ = 3 for N = 2.71 and 5.42 in L = 100 D (`configs/sweeps/fig2.toml`; `make fig2` redraws "
-               "it from the recorded points, `make fig2-run` runs those not yet recorded). The statements and their "
-               "tolerances, fixed before the runs, are in `experiments/fig2.cpp`.");
+               "λ* = λ/H against f* at two depths (`make fig2` redraws it from the recorded points, `make fig2-run` "
+               "runs those not yet recorded). The statements and their tolerances, fixed before the runs, are in "
+               "`experiments/fig2.cpp`.",
+               "configs/sweeps/fig2.toml");
       md << "![Figure 2](" << figures << "fig2.png)\n\n";
       verdicts(md, "The fit of ε", root + "/eps_fit",
-               "The high-speed restitution ε stepped from 0.5 to 0.8 at the paper's fit point, Γ = 3, f* = 0.205, "
-               "N = 2.71 in L = 100 D (`configs/sweeps/eps_fit.toml`; `make eps-fit`, `make eps-fit-run`). The "
-               "statements and their tolerances are in `experiments/eps_fit.cpp`.");
+               "The high-speed restitution ε stepped at the paper's fit point (`make eps-fit`, `make eps-fit-run`). "
+               "The statements and their tolerances are in `experiments/eps_fit.cpp`.",
+               "configs/sweeps/eps_fit.toml");
       verdicts(md, "Friction, μ", root + "/mu",
-               "The sliding friction μ stepped from 0 to 0.75 at Γ = 3, f* = 0.534, N = 5.42 in L = 100 D "
-               "(`configs/sweeps/mu.toml`; `make mu`, `make mu-run`); statements and tolerances in "
-               "`experiments/mu.cpp`.");
+               "The sliding friction μ stepped at the paper's point (`make mu`, `make mu-run`); statements and "
+               "tolerances in `experiments/mu.cpp`.",
+               "configs/sweeps/mu.toml");
       one_ball(md, root + "/one_ball");
       verdicts(md, "The crossover from squares to stripes, f*_ss", root + "/fss",
                "The class at Γ = 3 against f* at each depth, from the recorded points of the Figure 2 sweep and the "
                "settled Figure 1 panels (`experiments/fss.cpp`, `make fss`; its points in `" + root +
                    "/fss/summary.csv`), beside the one-ball model's f*_ss above.");
       verdicts(md, "The onset of f/2 patterns, Γc", root + "/gamma_c",
-               "Γ ramped up from a flat layer and back down at f* = 0.3, 0.44 and 0.6, each step from the final "
-               "state of the last (`configs/sweeps/gamma_c.toml`; `make gamma-c`, `make gamma-c-run`), beside the "
-               "one-ball model's marginal Γ.");
+               "Γ ramped up from a flat layer and back down, each step from the final state of the last (`make "
+               "gamma-c`, `make gamma-c-run`), beside the one-ball model's marginal Γ.",
+               "configs/sweeps/gamma_c.toml");
       verdicts(md, "Panel (f) reached by hysteresis", root + "/panel_f",
-               "Γ stepped down to 5.79 from above the f/4 onset and up to it from below, at f* = 0.47 "
-               "(`configs/sweeps/panel_f.toml`; `make panel-f`, `make panel-f-run`).");
+               "Γ stepped down to panel (f)'s from above the f/4 onset and up to it from below (`make panel-f`, "
+               "`make panel-f-run`).",
+               "configs/sweeps/panel_f.toml");
       shallow(md, root);
       embedded(md, "Regularisations", root + "/regularisation/summary.txt",
                "Scene (b)'s drive at reduced scale under each rebound floor and TC setting, beside a second seed "
