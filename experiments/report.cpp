@@ -476,6 +476,10 @@ int main(int argc, char** argv) {
                "Γ stepped down to panel (f)'s from above the f/4 onset and up to it from below (`make panel-f`, "
                "`make panel-f-run`).",
                "configs/sweeps/panel_f.toml");
+      verdicts(md, "The soak of the hardest scenes", root + "/soak",
+               "Panels (e) and (f), where the layer rests on the plate longest and the rebound floor acts most, "
+               "run to their cap with two seeds each (`make soak`, `make soak-run`; `experiments/soak.cpp`).",
+               "configs/sweeps/soak.toml");
       shallow(md, root);
       embedded(md, "Regularisations", root + "/regularisation/summary.txt",
                "Scene (b)'s drive at reduced scale under each rebound floor and TC setting, beside a second seed "

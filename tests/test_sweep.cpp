@@ -241,6 +241,8 @@ TEST(Sweep, EpsFitQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_EP
 
 TEST(Sweep, MuQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_MU_BINARY, "mu", 2); }
 
+TEST(Sweep, SoakQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_SOAK_BINARY, "soak", 4); }
+
 // The epsilon fit's verdict on hand-written rows of the paper preset's points:
 // a 30 % drop agrees, a 10 % drop differs, a flat layer has no wavelength, and
 // a point under 100 cycles does not count.

@@ -332,6 +332,7 @@ int run_sweep_point(const Sweep& sweep, std::size_t index, bool simulate, const 
       .add("wall_s_per_cycle", cycles > 0 ? wall / cycles : 0.0).add("core_hours", wall / 3600.0)
       .add("deepest_overlap", run.diagnostics.deepest_overlap)
       .add("floor_kicks", static_cast<std::int64_t>(run.diagnostics.floor_kicks))
+      .add("floor_energy", run.diagnostics.floor_energy)
       .add("tc_elastic", static_cast<std::int64_t>(run.diagnostics.tc_elastic))
       .add("commit", build_commit()).add("machine", machine_class());
   write_text_atomically(paths.row, row.header() + "\n" + row.line() + "\n");
@@ -361,7 +362,7 @@ std::vector<std::string> write_sweep_summary(const Sweep& sweep) {
                      "; one row per point (points/NAME.row.csv)\n"
                      "# units: box, depth, lambda, lambda_spread, deepest_overlap in D; gamma, f_star, lambda_star, "
                      "lambda_over_box, q2, q4, q6 dimensionless; contrast in D; wall_s, wall_s_per_cycle in s; "
-                     "core_hours in h; lambda_spread is the standard deviation of the per-cycle wavelength over "
+                     "core_hours in h; floor_energy in m g D; lambda_spread is the standard deviation of the per-cycle wavelength over "
                      "the last settle window\n";
   if (header.empty()) header = {"point"};  // none recorded yet: a table with no rows
   for (std::size_t k = 0; k < header.size(); ++k) text += (k ? "," : "") + header[k];
