@@ -21,6 +21,7 @@
 
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/run/recorded.hpp"
 #include "model/run/sweep_cli.hpp"
 
 using namespace granular;
@@ -31,27 +32,12 @@ constexpr double kPaperDrop = 0.30;
 constexpr double kDropTolerance = 0.10;  // absolute, on the relative drop
 constexpr double kMinCycles = 100;       // as Figure 2's points (experiments/fig2.cpp)
 
-struct Wavelength {
-  std::string pattern;
-  double lambda = NAN, spread = NAN;
-};
-
 int verdict(const Sweep& sweep) {
   const CsvTable t = CsvTable::read(sweep.out_dir + "/summary.csv");
-  std::map<double, Wavelength> by_epsilon;  // recorded points only
   double core_hours = 0.0;
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    core_hours += t.number(r, "core_hours");
-    const bool recorded = t.cell(r, "settled") == "yes" || t.number(r, "cycles") >= t.number(r, "cap");
-    std::printf("%-36s %s cycles: %s, lambda %s D (spread %s), lambda* %s%s\n", t.cell(r, "point").c_str(),
-                t.cell(r, "cycles").c_str(), t.cell(r, "pattern").c_str(), t.cell(r, "lambda").c_str(),
-                t.cell(r, "lambda_spread").c_str(), t.cell(r, "lambda_star").c_str(),
-                recorded ? "" : " (not recorded yet)");
-    if (!recorded || t.number(r, "cycles") < kMinCycles) continue;
-    const Scene& scene = sweep.points[find_point(sweep, t.cell(r, "point"))].scene;
-    by_epsilon[scene.contact.restitution.epsilon] = {t.cell(r, "pattern"), t.number(r, "lambda"),
-                                                     t.number(r, "lambda_spread")};
-  }
+  for (std::size_t r = 0; r < t.rows(); ++r) core_hours += t.number(r, "core_hours");
+  const auto by_epsilon = recorded_wavelengths(sweep, t, kMinCycles,
+                                               [](const Scene& s) { return s.contact.restitution.epsilon; });
 
   std::ostringstream v;
   v << "# the epsilon fit at Gamma = 3, f* = 0.205, N = 2.71 (experiments/eps_fit.cpp); lambda in D; cost in "
@@ -61,17 +47,16 @@ int verdict(const Sweep& sweep) {
   const auto low = by_epsilon.find(0.5), high = by_epsilon.find(0.8);
   std::string drop_verdict = "not yet decided", drop = "", drop_error = "";
   if (low != by_epsilon.end() && high != by_epsilon.end()) {
-    const Wavelength &a = low->second, &b = high->second;
+    const RecordedWavelength &a = low->second, &b = high->second;
     if (a.pattern == "flat" || b.pattern == "flat") {
       drop = std::string("no wavelength: ") + (a.pattern == "flat" ? "flat at 0.5" : "") +
              (a.pattern == "flat" && b.pattern == "flat" ? " and " : "") + (b.pattern == "flat" ? "flat at 0.8" : "");
       drop_verdict = "differs";
     } else {
-      const double ratio = b.lambda / a.lambda;
-      const double ratio_error = ratio * std::hypot(a.spread / a.lambda, b.spread / b.lambda);
-      drop = fixed(1.0 - ratio, 3);
-      drop_error = fixed(ratio_error, 3);
-      drop_verdict = std::abs(1.0 - ratio - kPaperDrop) <= kDropTolerance ? "agrees" : "differs";
+      const RelativeChange change = relative_drop(a, b);
+      drop = fixed(change.value, 3);
+      drop_error = fixed(change.error, 3);
+      drop_verdict = std::abs(change.value - kPaperDrop) <= kDropTolerance ? "agrees" : "differs";
     }
   }
   std::printf("epsilon 0.5 -> 0.8: relative drop of lambda %s +- %s (paper %.2f, tolerance %.2f): %s\n", drop.c_str(),
@@ -81,7 +66,7 @@ int verdict(const Sweep& sweep) {
 
   // Ordered: lambda falls at every recorded step of epsilon that has a wavelength.
   int steps = 0, falls = 0;
-  const Wavelength* previous = nullptr;
+  const RecordedWavelength* previous = nullptr;
   for (const auto& [epsilon, w] : by_epsilon) {
     if (w.pattern == "flat") continue;
     if (previous) {

@@ -19,6 +19,7 @@
 
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/run/recorded.hpp"
 #include "model/run/sweep_cli.hpp"
 
 using namespace granular;
@@ -30,25 +31,11 @@ constexpr double kDropTolerance = 0.10;      // absolute, on the relative drop
 constexpr double kConstantTolerance = 0.10;  // (max - min)/mean over mu = 0.25, 0.5, 0.75
 constexpr double kMinCycles = 100;           // as Figure 2's points
 
-struct Wavelength {
-  std::string pattern;
-  double lambda = NAN, spread = NAN;
-};
-
 int verdict(const Sweep& sweep) {
   const CsvTable t = CsvTable::read(sweep.out_dir + "/summary.csv");
-  std::map<double, Wavelength> by_mu;  // recorded points only
   double core_hours = 0.0;
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    core_hours += t.number(r, "core_hours");
-    const bool recorded = t.cell(r, "settled") == "yes" || t.number(r, "cycles") >= t.number(r, "cap");
-    std::printf("%-36s %s cycles: %s, lambda %s D (spread %s)%s\n", t.cell(r, "point").c_str(),
-                t.cell(r, "cycles").c_str(), t.cell(r, "pattern").c_str(), t.cell(r, "lambda").c_str(),
-                t.cell(r, "lambda_spread").c_str(), recorded ? "" : " (not recorded yet)");
-    if (!recorded || t.number(r, "cycles") < kMinCycles) continue;
-    const Scene& scene = sweep.points[find_point(sweep, t.cell(r, "point"))].scene;
-    by_mu[scene.contact.mu] = {t.cell(r, "pattern"), t.number(r, "lambda"), t.number(r, "lambda_spread")};
-  }
+  for (std::size_t r = 0; r < t.rows(); ++r) core_hours += t.number(r, "core_hours");
+  const auto by_mu = recorded_wavelengths(sweep, t, kMinCycles, [](const Scene& s) { return s.contact.mu; });
   std::ostringstream v;
   v << "# the friction sensitivity at Gamma = 3, f* = 0.534, N = 5.42 (experiments/mu.cpp); cost in core-hours\n"
     << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
@@ -86,11 +73,10 @@ int verdict(const Sweep& sweep) {
       drop = "no wavelength (a flat layer)";
       drop_verdict = "differs";
     } else {
-      const double ratio = none->second.lambda / paper->second.lambda;
-      drop = fixed(1.0 - ratio, 3);
-      drop_error = fixed(ratio * std::hypot(none->second.spread / none->second.lambda,
-                                            paper->second.spread / paper->second.lambda), 3);
-      drop_verdict = std::abs(1.0 - ratio - kPaperDrop) <= kDropTolerance ? "agrees" : "differs";
+      const RelativeChange change = relative_drop(paper->second, none->second);
+      drop = fixed(change.value, 3);
+      drop_error = fixed(change.error, 3);
+      drop_verdict = std::abs(change.value - kPaperDrop) <= kDropTolerance ? "agrees" : "differs";
     }
   }
   std::printf("mu 0.5 -> 0: relative drop of lambda %s +- %s (paper %.2f, tolerance %.2f): %s\n", drop.c_str(),

@@ -1,0 +1,32 @@
+#include "model/run/recorded.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace granular {
+
+std::map<double, RecordedWavelength> recorded_wavelengths(const Sweep& sweep, const CsvTable& summary,
+                                                          double min_cycles,
+                                                          const std::function<double(const Scene&)>& parameter) {
+  std::map<double, RecordedWavelength> out;
+  for (std::size_t r = 0; r < summary.rows(); ++r) {
+    const bool recorded =
+        summary.cell(r, "settled") == "yes" || summary.number(r, "cycles") >= summary.number(r, "cap");
+    std::printf("%-40s %s cycles: %s, lambda %s D (spread %s)%s\n", summary.cell(r, "point").c_str(),
+                summary.cell(r, "cycles").c_str(), summary.cell(r, "pattern").c_str(),
+                summary.cell(r, "lambda").c_str(), summary.cell(r, "lambda_spread").c_str(),
+                recorded ? "" : " (not recorded yet)");
+    if (!recorded || summary.number(r, "cycles") < min_cycles) continue;
+    const Scene& scene = sweep.points[find_point(sweep, summary.cell(r, "point"))].scene;
+    out[parameter(scene)] = {summary.cell(r, "pattern"), summary.number(r, "lambda"),
+                             summary.number(r, "lambda_spread")};
+  }
+  return out;
+}
+
+RelativeChange relative_drop(const RecordedWavelength& from, const RecordedWavelength& to) {
+  const double ratio = to.lambda / from.lambda;
+  return {1.0 - ratio, ratio * std::hypot(from.spread / from.lambda, to.spread / to.lambda)};
+}
+
+}  // namespace granular

@@ -1,0 +1,31 @@
+#pragma once
+// The recorded wavelengths of a sweep that steps one parameter (the epsilon
+// fit, the friction sensitivity): which rows of its summary count, and the
+// relative change of the wavelength between two of them.
+#include <functional>
+#include <map>
+#include <string>
+
+#include "model/io/csv_table.hpp"
+#include "model/run/sweep.hpp"
+
+namespace granular {
+
+struct RecordedWavelength {
+  std::string pattern;                  // "flat": no wavelength
+  double lambda = 0.0, spread = 0.0;    // D; spread: over the last settle window
+};
+
+// The rows of a sweep's summary.csv that are recorded (settled, or at their
+// cap) with at least min_cycles cycles, keyed by `parameter` of their point's
+// scene. Prints one line per row, recorded or not, as the claims report them.
+std::map<double, RecordedWavelength> recorded_wavelengths(const Sweep& sweep, const CsvTable& summary,
+                                                          double min_cycles,
+                                                          const std::function<double(const Scene&)>& parameter);
+
+struct RelativeChange {
+  double value = 0.0, error = 0.0;  // 1 - to/from, and its standard error from the two spreads
+};
+[[nodiscard]] RelativeChange relative_drop(const RecordedWavelength& from, const RecordedWavelength& to);
+
+}  // namespace granular
