@@ -28,12 +28,13 @@ verify: build
 
 # The reproduction paper, paper/reproduction.pdf, of the committed data: its
 # numbers from data/ (build/experiments/paper_tex writes paper/generated.tex),
-# then LaTeX, dated by the last commit so that the same sources give the same
-# file. Installs LaTeX first (scripts/install-deps --paper).
+# then LaTeX with a fixed date (the PDF shows none), so that the same sources
+# give the same file whenever it is built. Installs LaTeX first
+# (scripts/install-deps --paper).
 paper: drivers
 	@scripts/install-deps --paper
 	$(BIN)/paper_tex --root data
-	cd paper && SOURCE_DATE_EPOCH=$$(git log -1 --format=%ct 2>/dev/null || echo 0) FORCE_SOURCE_DATE=1 \
+	cd paper && SOURCE_DATE_EPOCH=0 FORCE_SOURCE_DATE=1 \
 	  latexmk -pdf -interaction=nonstopmode -halt-on-error -silent reproduction.tex
 	cd paper && latexmk -c reproduction.tex
 
