@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps drivers test verify figures compare paper fss fig4-run mu mu-run soak soak-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare paper fss fig4-run mu mu-run soak soak-run regularisation regularisation-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -117,6 +117,7 @@ all: drivers
 	@$(MAKE) --no-print-directory eps-fit-run
 	@$(MAKE) --no-print-directory mu-run
 	@$(MAKE) --no-print-directory soak-run
+	@$(MAKE) --no-print-directory regularisation-run
 	@$(MAKE) --no-print-directory gamma-c-run
 	@$(MAKE) --no-print-directory panel-f-run
 	$(BIN)/cost_error --data $(OUT) > /dev/null
@@ -161,7 +162,7 @@ fig1-quick-panels:
 	gnuplot -e "data='data/quick/fig1'; out='figures/quick/fig1'" figures/fig1.gp
 
 # The claim drivers and the runner, without the tests and benchmarks.
-DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex fss mu soak
+DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex fss mu soak regularisation
 drivers: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target $(DRIVERS)
@@ -231,6 +232,17 @@ soak: drivers
 
 soak-run: drivers
 	$(BIN)/soak run --jobs $(JOBS) --root $(OUT)
+
+# The regularisation study at panels (e) and (f) in L = 60 D
+# (experiments/regularisation.cpp, configs/sweeps/regularisation.toml): the
+# rebound floor at its default, ten times lower and off (with TC), two seeds
+# each. regularisation reprints the verdict from DATA; regularisation-run runs
+# its twelve points into OUT (about seven core-hours).
+regularisation: drivers
+	$(BIN)/regularisation verdict --root $(DATA)
+
+regularisation-run: drivers
+	$(BIN)/regularisation run --jobs $(JOBS) --root $(OUT)
 
 # What a wavelength costs against its error, from the per-cycle states of the
 # Figure 1 panels of DATA (experiments/cost_error.cpp; seconds).

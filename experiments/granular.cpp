@@ -48,8 +48,8 @@ Scene runnable_scene(const std::string& path) {
   return scene;
 }
 
-// The energy the rebound floor added, or "unknown" (a checkpoint written before it was counted).
-std::string floor_energy_text(double e) {
+// An energy counter in m g D, or "unknown" (a checkpoint written before it was counted).
+std::string energy_text(double e) {
   if (std::isnan(e)) return "unknown";
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3e", e);
@@ -129,9 +129,9 @@ int run(const std::string& path, const std::string& out, bool resume, bool overw
     std::printf("collisions per particle per cycle: %.2f\n",
                 c.contacts_per_particle(scene.particles) / cycles);
   std::printf("deepest overlap at a contact: %.3e D, in the final state: %.3e D; rebound-floor kicks: %llu "
-              "(energy added: %s m g D); TC elastic: %llu\n",
+              "(energy added: %s m g D); dissipated by contacts: %s m g D; TC elastic: %llu\n",
               r.diagnostics.deepest_overlap, r.final_overlap, static_cast<unsigned long long>(r.diagnostics.floor_kicks),
-              floor_energy_text(r.diagnostics.floor_energy).c_str(),
+              energy_text(r.diagnostics.floor_energy).c_str(), energy_text(r.diagnostics.collision_loss).c_str(),
               static_cast<unsigned long long>(r.diagnostics.tc_elastic));
   std::printf("outputs in %s/: checkpoint.h5%s, cycles.csv, scene.toml%s\n", folder.c_str(),
               record_layer ? " (with the layer record)" : "", offsets.empty() ? "" : ", snapshots/");
@@ -166,9 +166,9 @@ int summary(const std::string& folder, std::int64_t from) {
                 recorded.deepest, recorded.cycles);
   const Diagnostics diag = read_diagnostics(f);
   std::printf("deepest overlap at a contact %.3e D; rebound-floor kicks %llu (energy added: %s m g D); "
-              "TC elastic %llu (whole run)\n",
+              "dissipated by contacts %s m g D; TC elastic %llu (whole run)\n",
               diag.deepest_overlap, static_cast<unsigned long long>(diag.floor_kicks),
-              floor_energy_text(diag.floor_energy).c_str(), static_cast<unsigned long long>(diag.tc_elastic));
+              energy_text(diag.floor_energy).c_str(), energy_text(diag.collision_loss).c_str(), static_cast<unsigned long long>(diag.tc_elastic));
   if (f.has_attribute("/", "commit"))
     std::printf("latest session: commit %s on %s\n", f.read_attribute<std::string>("/", "commit").c_str(),
                 f.read_attribute<std::string>("/", "machine").c_str());

@@ -131,8 +131,9 @@ void expect_sound(const Simulation& sim) {
   EXPECT_LE(sim.deepest_overlap_now(), overlap_limit);
   // Also over all pairs, independently of the engine's cell grid (which a
   // sphere filed in the wrong cell would escape), wherever that is affordable.
-  if (sim.particles().size() <= brute_force_limit)
+  if (sim.particles().size() <= brute_force_limit) {
     EXPECT_LE(brute_force_deepest_overlap(sim, sim.time()), overlap_limit);
+  }
 }
 
 Gas make_gas(int per_side, double phi, double temperature, std::uint64_t seed) {

@@ -437,6 +437,44 @@ TEST(ResolveContact, RandomWallAndPlateContactsNeverGainEnergyInTheWallFrame) {
   std::printf("worst Coulomb excess %.2f of its slack\n", worst_coulomb);
 }
 
+// ContactOutcome::energy_loss, -J.(u + u')/2, is what the bodies lose: the
+// kinetic energy of a pair before less after, and at a moving wall that of the
+// sphere in the wall's frame (the lab frame adds the wall's work); with the
+// floor on it may be negative, by exactly the energy the floor added.
+TEST(ResolveContact, EnergyLossIsTheKineticEnergyTheBodiesLose) {
+  std::mt19937_64 rng(24680);
+  std::uniform_real_distribution<double> sym(-1.0, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    RandomContact c = random_contact(rng);
+    if (i % 3 == 0) c.law.min_rebound_speed = 2.0 * (sym(rng) + 1.0);  // often above the natural rebound
+    if (i % 2 == 0) {
+      const double k0 = kinetic_energy(c.one) + kinetic_energy(c.two);
+      const ContactOutcome out = resolve_contact(c.one, c.two, c.n, c.law);
+      const double k1 = kinetic_energy(c.one) + kinetic_energy(c.two);
+      EXPECT_NEAR(out.energy_loss, k0 - k1, 1e-12 * (k0 + k1)) << "pair " << i;
+      if (!out.floored) {
+        EXPECT_GE(out.energy_loss, -1e-12 * k0) << "pair " << i;
+      }
+    } else {
+      ContactBody w = wall(Vec3(0.0, 0.0, 2.0 * sym(rng)));
+      Vec3 n = c.n;
+      if ((c.one.velocity - w.velocity).dot(n) > 0.0) n = -n;
+      ContactBody relative = c.one;
+      relative.velocity -= w.velocity;
+      const double k0 = kinetic_energy(relative);
+      const ContactOutcome out = resolve_contact(c.one, w, n, c.law);
+      relative = c.one;
+      relative.velocity -= w.velocity;
+      const double k1 = kinetic_energy(relative);
+      EXPECT_NEAR(out.energy_loss, k0 - k1, 1e-12 * (k0 + k1)) << "wall " << i;
+    }
+  }
+  // An elastic (TC) contact loses nothing.
+  RandomContact c = random_contact(rng);
+  const ContactOutcome out = resolve_contact(c.one, c.two, c.n, c.law, /*elastic=*/true);
+  EXPECT_NEAR(out.energy_loss, 0.0, 1e-13 * (kinetic_energy(c.one) + kinetic_energy(c.two)));
+}
+
 // A grazing sliding contact (|u_n| << |u_t|): the sliding impulse must be
 // mu |J_n| to round-off. beta = -1 + mu |J_n| / (m_t |u_t|) and then (1 + beta)
 // cancel catastrophically when mu |J_n| / (m_t |u_t|) is ~1e-6, which lets |J_t|

@@ -1,8 +1,10 @@
-// The energy the rebound floor adds (regularisation.min_rebound_speed): counted
-// in Diagnostics::floor_energy as the sum over its kicks of
+// The energy counters of Diagnostics. The energy the rebound floor adds
+// (regularisation.min_rebound_speed), floor_energy, the sum over its kicks of
 // 1/2 m12 (s^2 - s_natural^2), checked on a hand-placed head-on pair whose
-// natural rebound is below the floor, and kept in the checkpoint (NaN in a
-// checkpoint written before it was counted).
+// natural rebound is below the floor; and the energy the contacts dissipate,
+// collision_loss, checked against the kinetic energy an inelastic gas loses.
+// Both kept in the checkpoint (NaN in a checkpoint written before they were
+// counted).
 #include <gtest/gtest.h>
 
 #include <hdf5.h>
@@ -89,6 +91,48 @@ TEST(FloorEnergy, IsKeptInTheCheckpointAndUnknownInOneWrittenBeforeIt) {
   ASSERT_GE(H5Adelete(file, "floor_energy"), 0);
   H5Fclose(file);
   EXPECT_TRUE(std::isnan(read_diagnostics(H5File::open_read(path)).floor_energy));
+}
+
+// An inelastic, frictional gas in the periodic cube (no gravity, no plate):
+// every joule it loses is lost at a contact, so the kinetic energy it has lost
+// is the collision loss, to round-off; with the floor on, net of what it added.
+TEST(CollisionLoss, IsTheKineticEnergyAnInelasticGasLoses) {
+  for (const double floor : {0.0, 0.05}) {
+    testing::Gas gas = testing::make_gas(6, 0.3, 1.0, 7);
+    gas.scene.contact.restitution.epsilon = 0.7;
+    gas.scene.contact.mu = 0.5;
+    gas.scene.contact.min_rebound_speed = floor;
+    Simulation sim(gas.scene, gas.particles);
+    const double before = testing::kinetic_energy(sim.particles(), sim.velocities_at(0.0));
+    sim.run_until(5.0);
+    ASSERT_GT(sim.counts().pair, 1000u) << "floor " << floor;
+    const double after = testing::kinetic_energy(sim.particles(), sim.velocities_at(sim.time()));
+    ASSERT_LT(after, 0.5 * before) << "floor " << floor;  // it has cooled: the loss is no round-off
+    EXPECT_NEAR(sim.diagnostics().collision_loss, before - after, 1e-11 * before) << "floor " << floor;
+    if (floor > 0.0) {
+      EXPECT_GT(sim.diagnostics().floor_kicks, 0u);
+    }
+  }
+}
+
+TEST(CollisionLoss, IsKeptInTheCheckpointAndUnknownInOneWrittenBeforeIt) {
+  testing::TempFolder tmp;
+  const Pair pair = head_on_pair(0.1, 0.0);
+  Simulation sim(pair.scene, pair.particles);
+  sim.run_until(3.0);
+  ASSERT_EQ(sim.counts().pair, 1u);
+  const double u = 0.1, e = pair.scene.contact.restitution(u), m12 = 0.5;
+  EXPECT_NEAR(sim.diagnostics().collision_loss, 0.5 * m12 * (1.0 - e * e) * u * u, 1e-15);
+  const std::string path = tmp.str("checkpoint.h5");
+  save_checkpoint(path, sim, {});
+  EXPECT_EQ(read_diagnostics(H5File::open_read(path)).collision_loss, sim.diagnostics().collision_loss);
+  EXPECT_EQ(load_checkpoint(path, pair.scene).simulation.diagnostics().collision_loss,
+            sim.diagnostics().collision_loss);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  ASSERT_GE(H5Adelete(file, "collision_loss"), 0);
+  H5Fclose(file);
+  EXPECT_TRUE(std::isnan(read_diagnostics(H5File::open_read(path)).collision_loss));
 }
 
 }  // namespace

@@ -243,6 +243,10 @@ TEST(Sweep, MuQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_MU_BIN
 
 TEST(Sweep, SoakQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_SOAK_BINARY, "soak", 4); }
 
+TEST(Sweep, RegularisationQuickPresetRunsEndToEnd) {
+  expect_quick_claim_runs(GRANULAR_REGULARISATION_BINARY, "regularisation", 12);
+}
+
 // The epsilon fit's verdict on hand-written rows of the paper preset's points:
 // a 30 % drop agrees, a 10 % drop differs, a flat layer has no wavelength, and
 // a point under 100 cycles does not count.

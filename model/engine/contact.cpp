@@ -36,6 +36,9 @@ ContactOutcome resolve_contact(ContactBody& one, ContactBody& two, const Vec3& n
   const Vec3 jt = ut_norm > 0.0 && !elastic ? Vec3(-one_plus_beta / inv_mt * ut) : Vec3::Zero();
 
   out.impulse = jn * n + jt;
+  // u' = u + J_n/m12 + J_t/m_t: the normal and tangential mobilities of the contact point.
+  const Vec3 u_after = u + inv_m12 * jn * n + inv_mt * jt;
+  out.energy_loss = -0.5 * out.impulse.dot(u + u_after);
   const Vec3 n_cross_j = n.cross(out.impulse);
   one.velocity += one.inv_mass * out.impulse;
   two.velocity -= two.inv_mass * out.impulse;

@@ -61,6 +61,11 @@ struct ContactOutcome {
   // larger too); at the moving plate the lab frame adds the plate's work on
   // the extra impulse, m (s - s_natural) v_plate.
   double floor_energy = 0.0;
+  // The kinetic energy the contact took from the bodies, -J.(u + u')/2 with u
+  // and u' the contact velocity before and after (m g D). It depends on u only,
+  // not on the frame, so at the moving plate it is the loss the plate's frame
+  // sees: what the contact dissipates, net of what the floor added.
+  double energy_loss = 0.0;
 };
 
 // Applies the contact to both bodies in place. `elastic` makes it dissipate

@@ -191,6 +191,7 @@ void Simulation::record(const ContactOutcome& outcome, bool elastic, double over
     ++diagnostics_.floor_kicks;
     diagnostics_.floor_energy += outcome.floor_energy;
   }
+  diagnostics_.collision_loss += outcome.energy_loss;
   if (elastic) ++diagnostics_.tc_elastic;
   diagnostics_.deepest_overlap = std::max(diagnostics_.deepest_overlap, overlap);
   diagnostics_.deepest_in_window = std::max(diagnostics_.deepest_in_window, overlap);

@@ -69,6 +69,9 @@ struct Diagnostics {
   // diameter D: every sphere's, so the mean, under layer.mass_law = "equal". NaN: unknown
   // (a checkpoint written before it was counted).
   double floor_energy = 0.0;
+  // m g D: the kinetic energy every contact dissipated, the sum of ContactOutcome::energy_loss
+  // (net of the floor's additions). NaN: unknown (a checkpoint written before it was counted).
+  double collision_loss = 0.0;
   std::uint64_t tc_elastic = 0;   // contacts made elastic by the TC rule
 };
 

@@ -18,7 +18,8 @@ namespace granular {
 
 namespace {
 
-// 2: the digest attribute, the unit of every dataset, floor_energy.
+// 2: the digest attribute, the unit of every dataset, floor_energy (and, added
+// later without a new version since readers treat it as optional, collision_loss).
 constexpr std::int64_t format_version = 2;
 const std::string digest_attribute = "digest";
 
@@ -294,6 +295,7 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     f.set_attribute("/", "pair_virial", sim.diagnostics().pair_virial);
     f.set_attribute("/", "floor_kicks", sim.diagnostics().floor_kicks);
     f.set_attribute("/", "floor_energy", sim.diagnostics().floor_energy);
+    f.set_attribute("/", "collision_loss", sim.diagnostics().collision_loss);
     f.set_attribute("/", "tc_elastic", sim.diagnostics().tc_elastic);
 
     const auto& rows = record.cycles;
@@ -451,6 +453,8 @@ Diagnostics read_diagnostics(const H5File& f) {
   // Absent from checkpoints written before it was counted: unknown.
   diag.floor_energy = f.has_attribute("/", "floor_energy") ? f.read_attribute<double>("/", "floor_energy")
                                                            : std::numeric_limits<double>::quiet_NaN();
+  diag.collision_loss = f.has_attribute("/", "collision_loss") ? f.read_attribute<double>("/", "collision_loss")
+                                                               : std::numeric_limits<double>::quiet_NaN();
   diag.tc_elastic = f.read_attribute<std::uint64_t>("/", "tc_elastic");
   return diag;
 }

@@ -333,6 +333,7 @@ int run_sweep_point(const Sweep& sweep, std::size_t index, bool simulate, const 
       .add("deepest_overlap", run.diagnostics.deepest_overlap)
       .add("floor_kicks", static_cast<std::int64_t>(run.diagnostics.floor_kicks))
       .add("floor_energy", run.diagnostics.floor_energy)
+      .add("collision_loss", run.diagnostics.collision_loss)
       .add("tc_elastic", static_cast<std::int64_t>(run.diagnostics.tc_elastic))
       .add("commit", build_commit()).add("machine", machine_class());
   write_text_atomically(paths.row, row.header() + "\n" + row.line() + "\n");
@@ -343,15 +344,20 @@ int run_sweep_point(const Sweep& sweep, std::size_t index, bool simulate, const 
 
 std::vector<std::string> write_sweep_summary(const Sweep& sweep) {
   std::vector<std::string> header, missing;
-  std::string body;
+  std::vector<CsvTable> rows;
   for (const SweepPoint& pt : sweep.points) {
     const std::string path = point_paths(sweep, pt).row;
     if (!std::filesystem::exists(path)) {
       missing.push_back(pt.name);
       continue;
     }
-    const CsvTable row = CsvTable::read(path);
-    if (header.empty()) header = row.header();
+    rows.push_back(CsvTable::read(path));
+    // The first row's columns, then any a later row adds (a column new since the first ran).
+    for (const std::string& column : rows.back().header())
+      if (std::find(header.begin(), header.end(), column) == header.end()) header.push_back(column);
+  }
+  std::string body;
+  for (const CsvTable& row : rows) {
     for (std::size_t k = 0; k < header.size(); ++k) {
       const std::string cell = row.has(header[k]) ? row.cell(0, header[k]) : "";
       body += (k ? "," : "") + (cell.find(',') != std::string::npos ? '"' + cell + '"' : cell);
@@ -362,7 +368,7 @@ std::vector<std::string> write_sweep_summary(const Sweep& sweep) {
                      "; one row per point (points/NAME.row.csv)\n"
                      "# units: box, depth, lambda, lambda_spread, deepest_overlap in D; gamma, f_star, lambda_star, "
                      "lambda_over_box, q2, q4, q6 dimensionless; contrast in D; wall_s, wall_s_per_cycle in s; "
-                     "core_hours in h; floor_energy in m g D; lambda_spread is the standard deviation of the per-cycle wavelength over "
+                     "core_hours in h; floor_energy, collision_loss in m g D; lambda_spread is the standard deviation of the per-cycle wavelength over "
                      "the last settle window\n";
   if (header.empty()) header = {"point"};  // none recorded yet: a table with no rows
   for (std::size_t k = 0; k < header.size(); ++k) text += (k ? "," : "") + header[k];
