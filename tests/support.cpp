@@ -116,7 +116,7 @@ double brute_force_deepest_overlap(const Simulation& sim, double t) {
 
 bool run_within_budget(Simulation& sim, double t_end, std::uint64_t budget) {
   const std::uint64_t start = sim.counts().all();
-  while (sim.next_event().time <= t_end) {
+  while (sim.next_event_time() <= t_end) {
     if (sim.counts().all() - start >= budget) return false;
     sim.step();
   }

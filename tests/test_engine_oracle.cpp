@@ -83,7 +83,7 @@ Contact engine_next_contact(Simulation& sim) {
     const bool stale = e.kind == EventKind::pair &&
                        sim.particles()[static_cast<std::size_t>(e.partner)].contacts != e.partner_contacts;
     if ((e.kind == EventKind::pair && !stale) || e.kind == EventKind::side_wall || e.kind == EventKind::plate) {
-      Contact c{e.time, e.kind, i, e.kind == EventKind::pair ? static_cast<std::size_t>(e.partner) : i};
+      Contact c{sim.next_event_time(), e.kind, i, e.kind == EventKind::pair ? static_cast<std::size_t>(e.partner) : i};
       if (c.a > c.b) std::swap(c.a, c.b);
       return c;
     }

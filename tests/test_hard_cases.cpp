@@ -71,19 +71,20 @@ TEST(HardCases, SpheresLeftInsideEachOtherByRoundOffSeparateWithoutDeepening) {
 
 // The chatter of panel (f): a ball carried on the plate through the part of the
 // stroke where the plate accelerates upward, hopping at the rebound floor,
-// tens of thousands of contacts in half a cycle. Late in a run (t ~ 5000) the
-// plate's phase omega t carries ulp(t), so the computed gap has a round-off of
-// ~1e-12 D, as large as the contact tolerance; a contact rule that took its
-// reference from the previous contact's computed depth ratcheted it deeper by
-// that round-off at every hop (4.6e-9 D in (f) after 1100 cycles).
-TEST(HardCases, BallCarriedOnTheRisingPlateLateInARunNeverSinksIntoIt) {
+// tens of thousands of contacts in half a cycle, from the plate's lowest point
+// after `cycles` cycles. Late in a run (t ~ 5000) the plate's phase omega t
+// carries ulp(t), so the computed gap has a round-off of ~1e-12 D, as large as
+// the contact tolerance; a contact rule that took its reference from the
+// previous contact's computed depth ratcheted it deeper by that round-off at
+// every hop (4.6e-9 D in (f) after 1100 cycles).
+void carry_on_the_rising_plate(double cycles) {
   // Panel (f)'s drive, Gamma = 5.79 and f = 0.47 sqrt(g/H) at its depth H, for one ball.
   const Scene paper = testing::small_scene(60000, 100.0, 5.79, 0.47);
   Scene s = one_ball_scene(5.79, 1.0);
   s.f_star = 0.47 * std::sqrt(s.depth() / paper.depth());
   const PlateDrive d = s.drive();
   const double T = s.period();
-  const double lowest = 1000.25 * T + 0.5 * T;  // the plate at the bottom, accelerating up at Gamma g
+  const double lowest = (cycles + 0.25) * T + 0.5 * T;  // the plate at the bottom, accelerating up at Gamma g
   Particle p = testing::sphere(Vec3(1.5, 1.5, d.height(lowest) + 0.5), Vec3(0, 0, d.velocity(lowest)));
   p.time = lowest;
   Simulation sim(s, {p}, lowest);
@@ -97,14 +98,24 @@ TEST(HardCases, BallCarriedOnTheRisingPlateLateInARunNeverSinksIntoIt) {
     ASSERT_GE(r.z() - 0.5 - d.height(sim.time()), -overlap_limit) << "below the plate at t = " << sim.time();
   }
   EXPECT_GT(sim.counts().plate, 10000u);  // it does chatter
-  // About three times the gap's round-off here, A ulp(omega t) ~ 3e-12 D; the old
-  // rule's ratchet, ~6e-13 D a hop, passed it within a few dozen hops.
+  // About three times the gap's round-off at t ~ 5000, A ulp(omega t) ~ 3e-12 D;
+  // the old rule's ratchet, ~6e-13 D a hop, passed it within a few dozen hops.
   EXPECT_LE(sim.diagnostics().deepest_overlap, 1e-11);
   expect_sound(sim);
-  RecordProperty("plate_contacts", static_cast<int>(sim.counts().plate));
+  ::testing::Test::RecordProperty("plate_contacts", static_cast<int>(sim.counts().plate));
   char deepest[32];
   std::snprintf(deepest, sizeof deepest, "%.3e", sim.diagnostics().deepest_overlap);
-  RecordProperty("deepest_overlap", deepest);
+  ::testing::Test::RecordProperty("deepest_overlap", deepest);
+}
+
+TEST(HardCases, BallCarriedOnTheRisingPlateLateInARunNeverSinksIntoIt) { carry_on_the_rising_plate(1000.0); }
+
+// The same a million cycles in (t ~ 5e6 sqrt(D/g), where ulp(t) ~ 1e-9): the
+// clock's round-off must not grow with time (simulation.hpp, "the clock"), so
+// the same tolerance holds. With one absolute clock the gap's round-off alone
+// is A ulp(omega t) ~ 4e-10 D here.
+TEST(HardCases, BallCarriedOnTheRisingPlateAMillionCyclesInHasTheSameTolerance) {
+  carry_on_the_rising_plate(1e6);
 }
 
 // A ball whose flight just grazes the plate near the top of the stroke, where

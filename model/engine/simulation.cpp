@@ -28,6 +28,7 @@ void store(Particle& p, const ContactBody& b) {
 Simulation::Simulation(const Scene& scene, Particles particles, double start)
     : scene_(scene),
       drive_(scene.drive()),
+      plate_(drive_),
       particles_(std::move(particles)),
       now_(start),
       next_reorder_(start + reorder_interval),
@@ -40,13 +41,16 @@ Simulation::Simulation(const Scene& scene, Particles particles, double start)
   for (std::size_t i = 0; i < particles_.size(); ++i) grid_.insert(static_cast<std::int32_t>(i), particles_[i].cell);
   events_.assign(particles_.size(), Event{});
   tree_.resize(particles_.size());
+  if (now_ >= clock_span) shift_clock();  // a start late on the scene's clock
   for (std::size_t i = 0; i < particles_.size(); ++i) predict(i);
 }
 
 Simulation::Simulation(const Scene& scene, Particles particles, std::vector<Event> events, double now,
-                       EventCounts counts, Diagnostics diagnostics, double next_reorder)
+                       EventCounts counts, Diagnostics diagnostics, double next_reorder, double clock_origin)
     : scene_(scene),
       drive_(scene.drive()),
+      clock_origin_(clock_origin),
+      plate_(drive_.at_origin(clock_origin)),
       particles_(std::move(particles)),
       events_(std::move(events)),
       now_(now),
@@ -56,6 +60,8 @@ Simulation::Simulation(const Scene& scene, Particles particles, std::vector<Even
       diagnostics_(diagnostics) {
   scene_.validate();
   if (events_.size() != particles_.size()) throw std::runtime_error("restore: one pending event per sphere expected");
+  if (!(std::isfinite(clock_origin_) && std::fmod(clock_origin_, clock_step) == 0.0 && clock_origin_ >= 0.0))
+    throw std::runtime_error("restore: the clock's origin is not a multiple of " + std::to_string(clock_step) + " >= 0");
   build_grid();
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     if (particles_[i].cell < 0 || static_cast<std::size_t>(particles_[i].cell) >= grid_.cells())
@@ -171,7 +177,7 @@ void Simulation::search(std::size_t i, const std::vector<std::int32_t>& gathered
   if (!grid_.periodic() && grid_.layer_bottom(layer) - r <= drive_.amplitude + plate_contact_tolerance) {
     const double horizon = best.time - now_;
     const PlatePrediction plate =
-        predict_plate(now_, x.z(), v.z(), r, drive_, horizon, plate_reach_.highest(now_, horizon));
+        predict_plate(now_, x.z(), v.z(), r, plate_, horizon, plate_reach_.highest(now_, horizon));
     if (plate.contact) consider(plate.time, EventKind::plate, 0);
     else if (std::isfinite(plate.time)) consider(plate.time, EventKind::recheck, 0);
   }
@@ -184,7 +190,7 @@ void Simulation::record(const ContactOutcome& outcome, bool elastic, double over
   if (!outcome.impulse.allFinite()) {  // coincident centres, or a state already broken
     std::ostringstream msg;
     msg.precision(17);
-    msg << "event loop: a contact at t = " << now_ << " gave a non-finite impulse (overlap " << overlap << ")";
+    msg << "event loop: a contact at t = " << time() << " gave a non-finite impulse (overlap " << overlap << ")";
     throw std::runtime_error(msg.str());
   }
   if (outcome.floored) {
@@ -276,7 +282,28 @@ void Simulation::reorder_by_cell() {
   for (std::size_t k = 0; k < n; ++k) tree_.set(k, events_[k].time);
 }
 
+void Simulation::shift_clock() {
+  // A multiple of clock_step that leaves the clock in [clock_step, clock_span):
+  // every stored time is a multiple of its own ulp, and so of ulp(clock_span)
+  // or finer, and stays below 2^53 of those, so each subtraction is exact.
+  const double shift = (std::floor(now_ / clock_step) - 1.0) * clock_step;
+  now_ -= shift;
+  next_reorder_ -= shift;
+  for (Particle& p : particles_) {
+    p.time -= shift;
+    p.last_contact -= shift;
+  }
+  for (std::size_t i = 0; i < events_.size(); ++i) {
+    events_[i].time -= shift;
+    tree_.set(i, events_[i].time);
+  }
+  clock_origin_ += shift;
+  plate_ = drive_.at_origin(clock_origin_);
+  plate_reach_ = PlateReach(plate_);
+}
+
 void Simulation::step() {
+  if (now_ >= clock_span) shift_clock();
   if (tree_.earliest_time() > next_reorder_) {
     reorder_by_cell();
     next_reorder_ += reorder_interval;
@@ -286,8 +313,8 @@ void Simulation::step() {
   if (!(event.time >= now_)) {
     std::ostringstream msg;
     msg.precision(17);
-    msg << "event loop: sphere " << i << " has a " << to_string(event.kind) << " event at t = " << event.time
-        << " before the clock t = " << now_;
+    msg << "event loop: sphere " << i << " has a " << to_string(event.kind) << " event at t = "
+        << clock_origin_ + event.time << " before the clock t = " << time();
     throw std::logic_error(msg.str());
   }
   now_ = event.time;
@@ -323,8 +350,8 @@ void Simulation::step() {
     case EventKind::plate: {
       p.advance_to(now_, gravity_);
       ++counts_.plate;
-      const double gap = p.position.z() - p.radius - drive_.height(now_);
-      apply_boundary(i, Vec3(0, 0, 1), Vec3(0, 0, drive_.velocity(now_)), -gap);
+      const double gap = p.position.z() - p.radius - plate_.height(now_);
+      apply_boundary(i, Vec3(0, 0, 1), Vec3(0, 0, plate_.velocity(now_)), -gap);
       break;
     }
     case EventKind::cell_cross:
@@ -340,41 +367,43 @@ void Simulation::step() {
   }
 }
 
+// t is absolute; the origin may move on inside step(), so t is taken to the
+// local clock afresh at each comparison (exactly: see shift_clock).
 void Simulation::run_until(double t) {
-  while (tree_.earliest_time() <= t) step();
-  now_ = std::max(now_, t);
+  while (tree_.earliest_time() <= t - clock_origin_) step();
+  now_ = std::max(now_, t - clock_origin_);
 }
 
 bool Simulation::run_until(double t, const std::function<bool(const Simulation&)>& stop) {
   std::uint64_t since_poll = 0;
-  while (tree_.earliest_time() <= t) {
+  while (tree_.earliest_time() <= t - clock_origin_) {
     step();
     if (++since_poll == poll_interval) {
       since_poll = 0;
       if (stop && stop(*this)) return false;
     }
   }
-  now_ = std::max(now_, t);
+  now_ = std::max(now_, t - clock_origin_);
   return true;
 }
 
 std::vector<Vec3> Simulation::positions_at(double t) const {
   std::vector<Vec3> out;
   out.reserve(particles_.size());
-  for (const Particle& p : particles_) out.push_back(p.position_at(t, gravity_));
+  for (const Particle& p : particles_) out.push_back(p.position_at(t - clock_origin_, gravity_));
   return out;
 }
 
 std::vector<Vec3> Simulation::velocities_at(double t) const {
   std::vector<Vec3> out;
   out.reserve(particles_.size());
-  for (const Particle& p : particles_) out.push_back(p.velocity_at(t, gravity_));
+  for (const Particle& p : particles_) out.push_back(p.velocity_at(t - clock_origin_, gravity_));
   return out;
 }
 
 double Simulation::deepest_overlap_now() const {
-  const std::vector<Vec3> r = positions_at(now_);
-  const double plate = drive_.height(now_);
+  const std::vector<Vec3> r = positions_at(time());
+  const double plate = plate_.height(now_);
   double deepest = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     const Particle& p = particles_[i];

@@ -10,6 +10,17 @@
 // same scene and seed give the same bits, and a run restored from a checkpoint
 // (states + pending events) continues exactly as the uninterrupted one.
 //
+// The clock: every time the loop stores (the clock, the spheres' stamps, the
+// pending events) is counted from clock_origin(), a multiple of clock_step
+// that moves on by clock_step whenever the clock passes clock_span, so that a
+// stored time never exceeds clock_span and its round-off (ulp ~ 2e-12) does not
+// grow with the run: a million cycles in, with one absolute clock, ulp(t) ~ 1e-9
+// and contacts overlapped by 5e-9 D. The shift subtracts a multiple of a power
+// of two from each time, exactly; the plate is carried by its phase at the
+// origin (PlateDrive::at_origin). Outside, times are absolute: time(),
+// run_until and positions_at take and give the scene's t. No run shorter than
+// clock_span (about 1500 cycles of the paper's slowest drive) ever shifts.
+//
 // Locality: every `reorder_interval` time units the spheres are renumbered in
 // cell order, so that the candidates of a prediction lie close in memory. It
 // changes indices, not states; Particle::id keeps each sphere's identity.
@@ -80,10 +91,13 @@ class Simulation {
   // Starts from spheres at time `start` (their stamps), predicting every event.
   Simulation(const Scene& scene, Particles particles, double start = 0.0);
   // Restores a run exactly: states, pending events, counters (checkpoint.hpp).
+  // Stamps, event times, now and next_reorder on the clock that starts at clock_origin.
   Simulation(const Scene& scene, Particles particles, std::vector<Event> events, double now,
-             EventCounts counts, Diagnostics diagnostics, double next_reorder);
+             EventCounts counts, Diagnostics diagnostics, double next_reorder, double clock_origin = 0.0);
 
   static constexpr double reorder_interval = 5.0;  // sqrt(D/g), about one drive cycle of the paper
+  static constexpr double clock_span = 16384.0;  // sqrt(D/g), 2^14: the stored times stay below it
+  static constexpr double clock_step = 8192.0;   // 2^13: the origin moves by multiples of it
   static constexpr double restore_cell_slack = 1e-9;  // D: a sphere on a cell face may sit a hair past it
 
   // Processes every event with time <= t, then sets the clock to t.
@@ -98,8 +112,12 @@ class Simulation {
   // Processes the single next event (tests step through the loop with it).
   void step();
 
-  [[nodiscard]] double time() const { return now_; }
-  [[nodiscard]] const Event& next_event() const { return events_[tree_.earliest()]; }
+  [[nodiscard]] double time() const { return clock_origin_ + now_; }  // absolute
+  // The clock the stored times are counted on (see "The clock" above): time() = clock_origin() + local_time().
+  [[nodiscard]] double local_time() const { return now_; }
+  [[nodiscard]] double clock_origin() const { return clock_origin_; }
+  [[nodiscard]] const Event& next_event() const { return events_[tree_.earliest()]; }  // its time: local
+  [[nodiscard]] double next_event_time() const { return clock_origin_ + tree_.earliest_time(); }  // absolute
   [[nodiscard]] std::size_t next_particle() const { return tree_.earliest(); }
   [[nodiscard]] const Particles& particles() const { return particles_; }
   [[nodiscard]] const std::vector<Event>& events() const { return events_; }
@@ -108,11 +126,11 @@ class Simulation {
   [[nodiscard]] const EventCounts& counts() const { return counts_; }
   [[nodiscard]] const Diagnostics& diagnostics() const { return diagnostics_; }
   [[nodiscard]] const Scene& scene() const { return scene_; }
-  [[nodiscard]] const PlateDrive& drive() const { return drive_; }
+  [[nodiscard]] const PlateDrive& drive() const { return drive_; }  // on the absolute clock
   [[nodiscard]] const CellGrid& grid() const { return grid_; }
-  [[nodiscard]] double next_reorder() const { return next_reorder_; }
+  [[nodiscard]] double next_reorder() const { return next_reorder_; }  // on the local clock
 
-  // Every sphere brought to time t (t >= the latest stamp) without changing the stored states.
+  // Every sphere brought to (absolute) time t >= the latest stamp without changing the stored states.
   [[nodiscard]] std::vector<Vec3> positions_at(double t) const;
   [[nodiscard]] std::vector<Vec3> velocities_at(double t) const;
   // The deepest overlap now, sphere-sphere or sphere-boundary, by a scan of neighbour cells.
@@ -123,6 +141,8 @@ class Simulation {
  private:
   void build_grid();
   void reorder_by_cell();
+  // Moves the origin on so that the clock is below clock_span again (see "The clock").
+  void shift_clock();
   // Sphere i's next event: gather then search.
   void predict(std::size_t i);
   // Lists the spheres of the 27 cells around sphere i and prefetches their states.
@@ -139,8 +159,10 @@ class Simulation {
   void record(const ContactOutcome& outcome, bool elastic, double overlap);
 
   Scene scene_;
-  PlateDrive drive_;
-  PlateReach plate_reach_{drive_};  // after drive_, from which it is built
+  PlateDrive drive_;                 // the scene's plate, on the absolute clock
+  double clock_origin_ = 0.0;
+  PlateDrive plate_;                 // the same on the local clock: drive_.at_origin(clock_origin_)
+  PlateReach plate_reach_{plate_};  // after plate_, from which it is built
   Particles particles_;
   std::vector<Event> events_;
   EventTree tree_;

@@ -246,7 +246,11 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     const std::size_t n = ps.size();
     f.set_attribute("/", "format_version", format_version);
     f.set_attribute("/", "scene", to_toml(sim.scene()));
-    f.set_attribute("/", "time", sim.time());
+    // The stored times are on the simulation's local clock (simulation.hpp, "The
+    // clock"): "time" is its reading, "clock_origin" where it starts (0 until a
+    // run passes Simulation::clock_span; absent from older checkpoints: 0).
+    f.set_attribute("/", "time", sim.local_time());
+    f.set_attribute("/", "clock_origin", sim.clock_origin());
     f.set_attribute("/", "next_reorder", sim.next_reorder());
     f.set_attribute("/", "commit", build_commit());  // provenance of the latest session
     f.set_attribute("/", "machine", machine_class());
@@ -389,16 +393,17 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
     counts.*field.member = f.read_attribute<std::uint64_t>("/", std::string("count_") + field.name);
   const Diagnostics diag = read_diagnostics(f);
   const double now = f.read_attribute<double>("/", "time");
+  const double origin = f.has_attribute("/", "clock_origin") ? f.read_attribute<double>("/", "clock_origin") : 0.0;
   const double next_reorder = f.read_attribute<double>("/", "next_reorder");
-  require(std::isfinite(now) && now >= 0.0 && std::isfinite(next_reorder), path,
-          "its time or next renumbering time is not finite; refusing to resume from a damaged state");
+  require(std::isfinite(now) && now >= 0.0 && std::isfinite(next_reorder) && std::isfinite(origin), path,
+          "its time, clock origin or next renumbering time is not finite; refusing to resume from a damaged state");
   validate_spheres(path, scene, ps, events, now);
   RunRecord record = read_run_record(f);
-  validate_record(path, scene, record, counts, now);
+  validate_record(path, scene, record, counts, origin + now);
 
   std::optional<Simulation> sim;
   try {
-    sim.emplace(scene, std::move(ps), std::move(events), now, counts, diag, next_reorder);
+    sim.emplace(scene, std::move(ps), std::move(events), now, counts, diag, next_reorder, origin);
   } catch (const std::exception& e) {
     require(false, path, std::string(e.what()) + "; refusing to resume from it");
   }

@@ -39,7 +39,7 @@ void write_continuation(const std::string& from, const Scene& scene, const std::
     p.position = r[i];
     p.velocity = v[i];
     p.time = 0.0;
-    p.last_contact -= t;
+    p.last_contact -= old.local_time();  // its stamps are on the old run's local clock
   }
   const Simulation start(scene, std::move(spheres), 0.0);
   std::filesystem::create_directories(std::filesystem::path(checkpoint).parent_path());
