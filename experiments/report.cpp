@@ -481,9 +481,16 @@ int main(int argc, char** argv) {
                "run to their cap with two seeds each (`make soak`, `make soak-run`; `experiments/soak.cpp`).",
                "configs/sweeps/soak.toml");
       shallow(md, root);
-      embedded(md, "Regularisations", root + "/regularisation/summary.txt",
-               "Scene (b)'s drive at reduced scale under each rebound floor and TC setting, beside a second seed "
-               "(`scripts/regularisation-study`),");
+      verdicts(md, "The regularisation study", root + "/regularisation",
+               "The rebound floor at its default, ten times lower and off (with the TC rule in its place) where it "
+               "acts most, panels (e) and (f), two seeds per setting (`make regularisation`, `make "
+               "regularisation-run`): class, period and λ against the default's, and the energy the floor adds "
+               "beside what the contacts dissipate. Statements and tolerances in `experiments/regularisation.cpp`.",
+               "configs/sweeps/regularisation.toml");
+      embedded(md, "The earlier regularisation study", root + "/regularisation/summary.txt",
+               "Scene (b)'s drive in L = 40 D for 60 unsettled cycles under each rebound floor and TC setting, one "
+               "seed each beside a second seed of the default (`scripts/regularisation-study`), before the "
+               "plate-contact fixes; the study above replaces it once it is complete,");
       embedded(md, "Speed", root + "/bench/engine_bench.txt",
                "Figure 1 scene (b) at full size after a warm-up (`make bench-b`); the target is at most 7 s per cycle,");
     } else {
