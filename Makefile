@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps drivers test verify figures compare paper fss fig4-run mu mu-run soak soak-run regularisation regularisation-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare paper fss fig4-run mu mu-run soak soak-run regularisation regularisation-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -303,6 +303,15 @@ bench-scenes: build
 
 bench-b: build
 	cd $(BUILD) && bench/engine_bench $(BENCH_FLAGS)
+
+# The elastic hard-sphere gas at phi = 0.45, N = 64000 (seconds), the workload
+# other event-driven codes run; bench-gas-sweep takes it from N = 1e4 to 1e6
+# (minutes): is its cost per collision flat?
+bench-gas: build
+	cd $(BUILD) && bench/engine_bench --gas $(BENCH_FLAGS)
+
+bench-gas-sweep: build
+	cd $(BUILD) && bench/engine_bench --gas --sweep $(BENCH_FLAGS)
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log

@@ -10,6 +10,14 @@
 //   engine_bench [--scene FILE ...] [--warmup N] [--cycles N] [--cache DIR]
 //   engine_bench --sweep [...]   scene (b)'s depth and drive at P = 1e4 .. 1e6
 //                                (L grown with sqrt(P)): is the cost per collision flat?
+//   engine_bench --gas [--sweep] [--phi F] [--melt C] [--timed C]
+//                                the elastic hard-sphere gas in the periodic cube
+//                                (model/engine/hard_sphere_gas.hpp) at N = 64000
+//                                (--sweep: N = 1e4 .. 1e6), the workload every
+//                                event-driven code runs: melted for C collisions
+//                                per sphere, then timed over C; its reduced
+//                                pressure beside Carnahan-Starling's checks
+//                                that the timed run is the right physics.
 #include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
@@ -18,8 +26,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "model/run/checkpoint.hpp"
+#include "model/engine/hard_sphere_gas.hpp"
 #include "model/engine/initial_condition.hpp"
+#include "model/run/checkpoint.hpp"
+#include "reference/hard_sphere_theory.hpp"
 #include "model/io/provenance.hpp"
 #include "model/run/scene_file.hpp"
 
@@ -79,6 +89,56 @@ Scene scaled(const Scene& base, std::int64_t particles) {
   return s;
 }
 
+// Runs the gas until `collisions` more pair collisions have happened (in steps
+// of a tenth of a mean free time, so the overshoot is small).
+void run_pair_collisions(Simulation& sim, std::uint64_t collisions, double step) {
+  const std::uint64_t target = sim.counts().pair + collisions;
+  while (sim.counts().pair < target) sim.run_until(sim.time() + step);
+}
+
+// The gas of per_side^3 spheres at phi: melted, then timed; one line of the table.
+double time_gas(int per_side, double phi, double melt, double timed, double first_ns) {
+  const HardSphereGas gas = make_hard_sphere_gas(per_side, phi, 1.0, 1);
+  const auto n = static_cast<double>(gas.particles.size());
+  Simulation sim(gas.scene, gas.particles);
+  const double z_cs = reference::carnahan_starling_compressibility_factor(phi);
+  // Enskog's collision rate per sphere at T = 1 (pair collisions per unit time, each counted once per sphere).
+  const double rate = 4.0 * (6.0 * phi / pi) * std::sqrt(pi) * reference::carnahan_starling_contact_value(phi);
+  const double step = 0.1 / rate;
+  run_pair_collisions(sim, static_cast<std::uint64_t>(0.5 * melt * n), step);
+  const EventCounts before = sim.counts();
+  const double t0 = sim.time(), w0 = sim.diagnostics().pair_virial;
+  const auto start = std::chrono::steady_clock::now();
+  run_pair_collisions(sim, static_cast<std::uint64_t>(0.5 * timed * n), step);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const EventCounts c = sim.counts() - before;
+  // Z = p / (n k T) = 1 + sum(r_12 . J_1) / (3 N T t), T = 1 (elastic: it stays 1).
+  const double z = 1.0 + (sim.diagnostics().pair_virial - w0) / (3.0 * n * (sim.time() - t0));
+  const double ns = 1e9 * wall / static_cast<double>(c.pair);
+  std::printf("%-10s %8.0f %5.3f %12.4g %10.4g %10.4g %10.4g %10.4g %9.1f %6.3f %6.3f %7.2f\n", "gas", n, phi,
+              c.pair / wall, c.all() / wall, c.cell_cross / wall, c.stale / wall, c.recheck / wall, ns, z, z_cs,
+              first_ns > 0.0 ? ns / first_ns : 1.0);
+  std::fflush(stdout);
+  return ns;
+}
+
+int gas_table(bool sweep, double phi, double melt, double timed) {
+  std::printf("engine_bench --gas, commit %s, %s, %s\n", build_commit().c_str(), machine_class().c_str(),
+              utc_timestamp().c_str());
+  std::printf("elastic hard spheres in the periodic cube, melted %g collisions per sphere, timed over %g; Z = p/(n kT) "
+              "from the virial, Z_CS Carnahan-Starling's\n", melt, timed);
+  std::printf("%-10s %8s %5s %12s %10s %10s %10s %10s %9s %6s %6s %7s\n", "workload", "N", "phi", "collisions/s",
+              "events/s", "cross/s", "stale/s", "recheck/s", "ns/coll", "Z", "Z_CS", "ns/ns0");
+  double first = 0.0;
+  const std::vector<int> sides = sweep ? std::vector<int>{22, 40, 46, 67, 100} : std::vector<int>{40};
+  for (const int side : sides) {
+    const double ns = time_gas(side, phi, melt, timed, first);
+    if (first == 0.0) first = ns;
+  }
+  std::printf("peak memory: %.1f MiB\n", peak_memory_mib());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,8 +153,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-3, 1e4));
   app.add_option("--cache", cache, "folder for warmed-up checkpoints");
   bool sweep = false;
-  app.add_flag("--sweep", sweep, "time the last scene's depth and drive at P = 1e4, 3e4, 1e5, 3e5, 1e6");
+  app.add_flag("--sweep", sweep, "time the last scene's depth and drive at P = 1e4, 3e4, 1e5, 3e5, 1e6 "
+                                 "(with --gas: the gas at N = 22^3, 40^3, 46^3, 67^3, 100^3)");
+  bool gas = false;
+  double phi = 0.45, melt = 20.0, timed = 20.0;  // melt: at 5, Z is still 13 % above CS at phi = 0.45; at 20, 0.7 %
+  app.add_flag("--gas", gas, "time the elastic hard-sphere gas at N = 64000 instead of the scenes");
+  app.add_option("--phi", phi, "the gas's packing fraction")->check(CLI::Range(0.01, 0.5));
+  app.add_option("--melt", melt, "collisions per sphere before timing the gas")->check(CLI::Range(0.0, 1e4));
+  app.add_option("--timed", timed, "collisions per sphere timed in the gas")->check(CLI::Range(0.1, 1e4));
   CLI11_PARSE(app, argc, argv);
+  if (gas) return gas_table(sweep, phi, melt, timed);
   std::vector<std::pair<std::string, Scene>> runs;
   for (const std::string& file : scenes) runs.emplace_back(std::filesystem::path(file).stem().string(), load_scene(file));
   if (sweep) {

@@ -6,8 +6,15 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 file(GLOB slow_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slow_*.cpp)
 file(GLOB reference_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
 
-add_library(test_support STATIC ${reference_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support.cpp)
-target_link_libraries(test_support PUBLIC granular_model GTest::gtest)
+# The reference solutions (tests/reference: kinetic theory, the bouncing-ball
+# map), independent of the engine: the tests' oracles, and the benchmark's
+# check that the gas it times is the right physics.
+add_library(granular_reference STATIC ${reference_sources})
+target_link_libraries(granular_reference PUBLIC GSL::gsl)
+target_include_directories(granular_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+
+add_library(test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support.cpp)
+target_link_libraries(test_support PUBLIC granular_reference granular_model GTest::gtest)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

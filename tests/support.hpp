@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "model/engine/hard_sphere_gas.hpp"
 #include "model/engine/particles.hpp"
 #include "model/engine/scene.hpp"
 #include "model/engine/simulation.hpp"
@@ -74,13 +75,10 @@ bool run_within_budget(Simulation& sim, double t_end, std::uint64_t budget);
 inline constexpr std::size_t brute_force_limit = 10000;
 void expect_sound(const Simulation& sim);
 
-// A hard-sphere gas in the periodic cube: N spheres of diameter 1 on a simple
-// cubic lattice at packing fraction phi, Maxwellian velocities at temperature T
-// (m = 1), zero total momentum, scaled to T exactly.
-struct Gas {
-  Scene scene;
-  Particles particles;
-};
-Gas make_gas(int per_side, double phi, double temperature, std::uint64_t seed);
+// The hard-sphere gas of the validation tests (model/engine/hard_sphere_gas.hpp).
+using Gas = HardSphereGas;
+inline Gas make_gas(int per_side, double phi, double temperature, std::uint64_t seed) {
+  return make_hard_sphere_gas(per_side, phi, temperature, seed);
+}
 
 }  // namespace granular::testing
