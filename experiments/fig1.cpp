@@ -7,6 +7,9 @@
 //   fig1 analyse PANEL [--preset ...]       its outputs from the latest checkpoint, without running
 //   fig1 spectrum PANEL [--preset ...]      the spectrum of its latest fields (panel_PANEL.h5)
 //   fig1 table [--preset paper|quick|shallow]       summary.csv from the panels done
+//   fig1 settle PANEL [--preset ...]        the settle rule of this build on the panel's committed
+//                                           history (panel_PANEL.states.csv): the first cycle it
+//                                           holds, and its verdict on the whole history
 //
 // --root R (every command): the data tree, data by default (the committed
 // results); make all runs into a tree of its own (Makefile, OUT).
@@ -281,6 +284,42 @@ int spectrum(const std::string& panel, const Preset& p) {
   return 0;
 }
 
+// The settle rule of this build applied to a panel's recorded history, cycle by
+// cycle, as the run would have applied it, so that a change of the rule can be
+// judged on the committed runs without their checkpoints; and the classes of
+// the last window's even and odd cycles apart (a layer that flies every two
+// cycles, the f/4 waves, passes through the flat state at a fixed phase in
+// every other cycle, so its two parities need not classify alike).
+int settle(const std::string& name, const Preset& p) {
+  const std::vector<CycleState> states = read_cycle_states_csv(p.out_dir + "/panel_" + name + ".states.csv");
+  const std::span<const CycleState> all(states);
+  std::printf("panel %s: %zu cycles recorded\n", name.c_str(), states.size());
+  bool found = false;
+  for (std::size_t k = 1; k <= states.size() && !found; ++k) {
+    const SettleVerdict v = assess_settling(all.first(k), p.settle);
+    if (!v.settled) continue;
+    found = true;
+    std::printf("  first settled after %zu cycles: %s, %.0f %% of the last window\n", k,
+                std::string(to_string(v.last.pattern_class)).c_str(), 100.0 * v.last.class_share);
+  }
+  if (!found) std::printf("  never settled\n");
+  const SettleVerdict end = assess_settling(all, p.settle);
+  std::printf("  after all %zu cycles: %s (%s, %.0f %% of the last window, flight %s)\n", states.size(),
+              end.reason.c_str(), std::string(to_string(end.last.pattern_class)).c_str(),
+              100.0 * end.last.class_share, std::string(to_string(end.last.layer_flight)).c_str());
+  const auto first = static_cast<std::size_t>(end.last.first_cycle - states.front().cycle);
+  for (const int parity : {0, 1}) {
+    std::vector<CycleState> of_parity;
+    for (std::size_t i = first; i < states.size(); ++i)
+      if (states[i].cycle % 2 == parity) of_parity.push_back(states[i]);
+    if (of_parity.empty()) continue;
+    const WindowSummary w = summarize_window(of_parity, 0, of_parity.size());
+    std::printf("  its %s cycles: %s, %.0f %% of %zu\n", parity ? "odd" : "even",
+                std::string(to_string(w.pattern_class)).c_str(), 100.0 * w.class_share, of_parity.size());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -305,6 +344,8 @@ int main(int argc, char** argv) {
   add_panel_options(analyse_cmd);
   auto* spectrum_cmd = app.add_subcommand("spectrum", "the spectrum of one panel's latest fields (panel_PANEL.h5)");
   add_panel_options(spectrum_cmd);
+  auto* settle_cmd = app.add_subcommand("settle", "this build's settle rule on one panel's recorded history");
+  add_panel_options(settle_cmd);
   auto* table_cmd = app.add_subcommand("table", "write summary.csv from the panels run so far");
   table_cmd->add_option("--preset", preset_name, "paper, quick or shallow")->check(CLI::IsMember({"paper", "quick", "shallow"}));
   table_cmd->add_option("--root", root, "the data tree (default data)");
@@ -314,6 +355,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(p.out_dir);
     if (*table_cmd) return table(p);
     if (*spectrum_cmd) return spectrum(run_name(panel, seed), p);
+    if (*settle_cmd) return settle(run_name(panel, seed), p);
     std::string command = "fig1";
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
     return run_panel(panel, p, command, !*analyse_cmd, run_on_to, seed);

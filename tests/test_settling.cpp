@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/io/atomic_file.hpp"
+#include "model/run/point.hpp"
 #include "model/run/run.hpp"
 #include "model/observe/settling.hpp"
 #include "support.hpp"
@@ -206,6 +208,17 @@ TEST(Settling, CycleStatesOfARealRecordAddUpToTheRunsCounts) {
   EXPECT_EQ(plate, r.counts.plate);
   EXPECT_GE(strongest_phase(record, 0, 3), 0);
   EXPECT_LT(strongest_phase(record, 0, 3), 4);
+
+  // Written as states.csv and read back (fig1 settle judges committed histories
+  // so), they are the same states to the six digits written: the same file again,
+  // and the same verdict.
+  const std::string path = tmp.str("states.csv");
+  write_text_atomically(path, cycle_states_csv(states));
+  const std::vector<CycleState> read = read_cycle_states_csv(path);
+  ASSERT_EQ(read.size(), states.size());
+  EXPECT_EQ(cycle_states_csv(read), cycle_states_csv(states));
+  const SettleCriterion short_rule{.window = 1, .min_cycles = 2};
+  EXPECT_EQ(assess_settling(read, short_rule).reason, assess_settling(states, short_rule).reason);
 }
 
 }  // namespace

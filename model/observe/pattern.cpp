@@ -21,6 +21,12 @@ std::string_view to_string(Pattern pattern) {
   return "invalid";
 }
 
+Pattern pattern_from_string(std::string_view text) {
+  for (const Pattern p : {Pattern::flat, Pattern::stripes, Pattern::squares, Pattern::hexagons, Pattern::disordered})
+    if (to_string(p) == text) return p;
+  throw std::invalid_argument("'" + std::string(text) + "' is not a pattern class (flat, stripes, squares, hexagons, disordered)");
+}
+
 std::string_view to_string(Response response) {
   switch (response) {
     case Response::f1: return "f";

@@ -225,6 +225,8 @@ enum class Pattern { flat, stripes, squares, hexagons, disordered };
 enum class Response { f1, f2, f4, unknown };
 
 std::string_view to_string(Pattern pattern);
+// The inverse of to_string; throws std::invalid_argument naming the text otherwise.
+Pattern pattern_from_string(std::string_view text);
 std::string_view to_string(Response response);
 
 inline constexpr double kFlatContrastThresholdD = 0.1;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -170,6 +171,28 @@ std::string cycle_states_csv(const std::vector<CycleState>& states) {
     sc << '\n';
   }
   return sc.str();
+}
+
+std::vector<CycleState> read_cycle_states_csv(const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  std::vector<CycleState> states(t.rows());
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    CycleState& s = states[r];
+    s.cycle = static_cast<std::int64_t>(t.number(r, "cycle"));
+    s.strongest_phase = static_cast<std::int64_t>(t.number(r, "strongest_phase"));
+    s.pattern_class = pattern_from_string(t.cell(r, "pattern"));
+    s.pattern.wavelength.wavelength = t.number(r, "lambda");
+    s.pattern.wavelength.found = std::isfinite(s.pattern.wavelength.wavelength);
+    s.pattern.symmetry = {t.number(r, "q2"), t.number(r, "q4"), t.number(r, "q6")};
+    s.pattern.contrast = t.number(r, "contrast");
+    s.pattern.peak_fraction = t.cell(r, "peak_fraction").empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                                   : t.number(r, "peak_fraction");
+    s.plate_contacts = static_cast<std::uint64_t>(t.number(r, "plate_contacts"));
+    s.contacts_per_particle = t.number(r, "contacts_per_particle");
+    std::istringstream landings(t.cell(r, "landings"));
+    for (double x; landings >> x;) s.landings.push_back(x);
+  }
+  return states;
 }
 
 std::string layer_trace_csv(const Scene& scene, const LayerRecord& record, std::int64_t cycles) {

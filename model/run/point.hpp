@@ -87,6 +87,9 @@ void write_fields_at_phase(const std::string& path, const std::string& label, co
 // One row per cycle: strongest phase, class, lambda, Q2/Q4/Q6, contrast, peak
 // fraction, plate contacts, contacts per sphere, the layer's landings.
 [[nodiscard]] std::string cycle_states_csv(const std::vector<CycleState>& states);
+// The states back from such a file (to six digits, as written), for judging a
+// committed history by the settle rule without its checkpoint.
+[[nodiscard]] std::vector<CycleState> read_cycle_states_csv(const std::string& path);
 // The plate and the layer bottom at every sample of the last `cycles` cycles (Figure 4).
 [[nodiscard]] std::string layer_trace_csv(const Scene& scene, const LayerRecord& record, std::int64_t cycles);
 // The standard deviation of the per-cycle wavelength over the verdict's window (D; 0 for one cycle).
