@@ -186,6 +186,47 @@ int run_panel(const std::string& scene_panel, const Preset& p, const std::string
 // summary.csv from the panels' rows, in panel_columns. A row written before a
 // column existed gets an empty cell there (its panel need not be analysed again
 // for it); a row with a column no longer written is refused.
+// Each panel of the paper (paper/fig1_expected.csv) beside ours, and the
+// verdict: reproduced when it has settled in the paper's class and, for a
+// pattern, with the paper's period of the waves (a flat layer has none); the
+// report and the paper read it from verdict.csv.
+void write_verdicts(const std::string& out_dir) {
+  const CsvTable paper = CsvTable::read("paper/fig1_expected.csv");
+  const CsvTable ours = CsvTable::read(join(out_dir, "summary.csv"));
+  std::ostringstream v;
+  v << "# Figure 1: each panel of the paper (paper/fig1_expected.csv) beside ours (summary.csv), "
+       "experiments/fig1.cpp\n"
+    << "panel,paper,ours,settled,verdict\n";
+  int reproduced = 0, judged = 0;
+  for (std::size_t p = 0; p < paper.rows(); ++p) {
+    const std::string panel = paper.cell(p, "panel");
+    const std::string expected = paper.cell(p, "pattern") + " " + paper.cell(p, "period");
+    std::size_t r = ours.rows();
+    for (std::size_t k = 0; k < ours.rows(); ++k)
+      if (ours.cell(k, "panel") == panel) r = k;
+    if (r == ours.rows()) {
+      v << panel << ',' << expected << ",,,not run\n";
+      continue;
+    }
+    const bool flat = paper.cell(p, "pattern") == "flat";
+    const bool class_ok = ours.cell(r, "pattern") == paper.cell(p, "pattern");
+    const bool period_ok = flat || ours.cell(r, "period") == paper.cell(p, "period");
+    const bool settled = ours.cell(r, "settled") == "yes";
+    std::string verdict = "not settled";
+    if (settled && class_ok && period_ok) verdict = "reproduced";
+    else if (settled)
+      verdict = std::string("differs in ") + (!class_ok ? "class" : "") + (!class_ok && !period_ok ? " and " : "") +
+                (!period_ok ? "period" : "");
+    judged += settled;
+    reproduced += verdict == "reproduced";
+    v << panel << ',' << expected << ',' << ours.cell(r, "pattern") << ' ' << ours.cell(r, "period") << ','
+      << (settled ? "yes" : "no") << ',' << verdict << '\n';
+  }
+  write_text_atomically(join(out_dir, "verdict.csv"), v.str());
+  std::printf("%d of %d settled panels reproduced (%lld panels)\n", reproduced, judged,
+              static_cast<long long>(paper.rows()));
+}
+
 int table(const Preset& p) {
   const std::vector<std::string> columns = split_csv_line(panel_columns);
   std::string body, missing;
@@ -208,7 +249,8 @@ int table(const Preset& p) {
   }
   if (body.empty()) throw std::runtime_error("no panel of the " + p.name + " preset has been run yet");
   write_text_atomically(join(p.out_dir, "summary.csv"), std::string(panel_columns) + "\n" + body);
-  std::printf("%s/summary.csv written%s\n", p.out_dir.c_str(),
+  write_verdicts(p.out_dir);
+  std::printf("%s/summary.csv and verdict.csv written%s\n", p.out_dir.c_str(),
               missing.empty() ? "" : ("; panels not yet run:" + missing).c_str());
   return 0;
 }

@@ -67,9 +67,8 @@ void define(std::ostream& out, const std::string& name, const std::string& value
   out << "\\newcommand{\\" << name << "}{" << value << "}\n";
 }
 
-// Figure 1: each panel of the paper beside ours, with the report's verdict rule
-// (experiments/report.cpp): reproduced when settled in the paper's class and,
-// for a pattern, its period.
+// Figure 1: each panel of the paper beside ours, with fig1's verdict
+// (ROOT/fig1/verdict.csv, experiments/fig1.cpp).
 void figure1(std::ostream& out, const std::string& root) {
   const CsvTable paper = CsvTable::read("paper/fig1_expected.csv");
   const std::string path = root + "/fig1/summary.csv";
@@ -77,6 +76,7 @@ void figure1(std::ostream& out, const std::string& root) {
   int reproduced = 0, judged = 0;
   const bool have = std::filesystem::exists(path);
   const CsvTable ours = have ? CsvTable::read(path) : paper;
+  const CsvTable verdicts = have ? CsvTable::read(root + "/fig1/verdict.csv") : paper;
   for (std::size_t p = 0; p < paper.rows(); ++p) {
     const std::string panel = paper.cell(p, "panel");
     rows << tex(panel) << " & " << tex(paper.cell(p, "gamma")) << " & " << tex(paper.cell(p, "f_star")) << " & "
@@ -89,10 +89,12 @@ void figure1(std::ostream& out, const std::string& root) {
       continue;
     }
     const bool settled = ours.cell(r, "settled") == "yes";
-    const bool ok = ours.cell(r, "pattern") == paper.cell(p, "pattern") &&
-                    (paper.cell(p, "pattern") == "flat" || ours.cell(r, "period") == paper.cell(p, "period"));
+    std::string verdict;
+    for (std::size_t k = 0; k < verdicts.rows(); ++k)
+      if (verdicts.cell(k, "panel") == panel) verdict = verdicts.cell(k, "verdict");
+    const bool ok = verdict == "reproduced";
     judged += settled;
-    reproduced += settled && ok;
+    reproduced += ok;
     rows << tex(ours.cell(r, "pattern")) << ", " << tex(ours.cell(r, "period")) << " & "
          << cell_or_dash(ours, r, "lambda_star", 2) << " & " << tex(ours.cell(r, "cycles")) << " & "
          << fixed(ours.number(r, "wall_s") / 3600.0, 1) << " & "

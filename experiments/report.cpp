@@ -90,6 +90,9 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
      << "| panel | Γ | f* | paper | ours | waves (C1, C2, C4) | layer's landings repeat every | λ* | Q2, Q4, Q6 "
         "| contrast (D) | cycles | wall (s/cycle, total h) | collisions per sphere per cycle | verdict |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const CsvTable verdicts = CsvTable::read(dir + "/verdict.csv");  // fig1 table's verdicts (experiments/fig1.cpp)
+  std::map<std::string, std::string> verdict_of;
+  for (std::size_t r = 0; r < verdicts.rows(); ++r) verdict_of[verdicts.cell(r, "panel")] = verdicts.cell(r, "verdict");
   int reproduced = 0, judged = 0;
   for (std::size_t p = 0; p < paper.rows(); ++p) {
     const std::string panel = paper.cell(p, "panel");
@@ -101,17 +104,12 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
     }
     const std::size_t r = row_of[panel];
     const std::string pattern = ours.cell(r, "pattern"), period = ours.cell(r, "period");
-    const bool flat = paper.cell(p, "pattern") == "flat";
-    const bool class_ok = pattern == paper.cell(p, "pattern");
-    const bool period_ok = flat || period == paper.cell(p, "period");
+    const std::string given = verdict_of[panel];
     const bool settled = ours.cell(r, "settled") == "yes";
-    std::string verdict;
+    std::string verdict = given == "reproduced" ? "**reproduced**" : given;
     if (!settled) verdict = "not settled (" + ours.cell(r, "settle_reason") + ")";
-    else if (class_ok && period_ok) verdict = "**reproduced**";
-    else verdict = std::string("differs in ") + (!class_ok ? "class" : "") + (!class_ok && !period_ok ? " and " : "") +
-                   (!period_ok ? "period" : "");
     if (settled) ++judged;
-    if (settled && class_ok && period_ok) ++reproduced;
+    if (given == "reproduced") ++reproduced;
     const std::string landing = ours.cell(r, "layer_flight_period") == "f"     ? "cycle"
                                 : ours.cell(r, "layer_flight_period") == "f/2" ? "2 cycles"
                                 : ours.cell(r, "layer_flight_period") == "f/4" ? "4 cycles"
