@@ -61,7 +61,8 @@ Simulation::Simulation(const Scene& scene, Particles particles, std::vector<Even
   scene_.validate();
   if (events_.size() != particles_.size()) throw std::runtime_error("restore: one pending event per sphere expected");
   if (!(std::isfinite(clock_origin_) && std::fmod(clock_origin_, clock_step) == 0.0 && clock_origin_ >= 0.0))
-    throw std::runtime_error("restore: the clock's origin is not a multiple of " + std::to_string(clock_step) + " >= 0");
+    throw std::runtime_error("restore: the clock's origin is not a multiple of " + std::to_string(clock_step) +
+                             " >= 0");
   build_grid();
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     if (particles_[i].cell < 0 || static_cast<std::size_t>(particles_[i].cell) >= grid_.cells())

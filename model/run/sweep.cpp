@@ -368,8 +368,8 @@ std::vector<std::string> write_sweep_summary(const Sweep& sweep) {
                      "; one row per point (points/NAME.row.csv)\n"
                      "# units: box, depth, lambda, lambda_spread, deepest_overlap in D; gamma, f_star, lambda_star, "
                      "lambda_over_box, q2, q4, q6 dimensionless; contrast in D; wall_s, wall_s_per_cycle in s; "
-                     "core_hours in h; floor_energy, collision_loss in m g D; lambda_spread is the standard deviation of the per-cycle wavelength over "
-                     "the last settle window\n";
+                     "core_hours in h; floor_energy, collision_loss in m g D; lambda_spread is the standard "
+                     "deviation of the per-cycle wavelength over the last settle window\n";
   if (header.empty()) header = {"point"};  // none recorded yet: a table with no rows
   for (std::size_t k = 0; k < header.size(); ++k) text += (k ? "," : "") + header[k];
   text += "\n" + body;
