@@ -124,7 +124,7 @@ all: drivers
 	$(BIN)/one_ball --out $(OUT)/one_ball > /dev/null
 	$(BIN)/fss --root $(OUT)
 	$(BIN)/report --root $(OUT)
-	@$(MAKE) --no-print-directory compare
+	@$(if $(filter $(DATA),$(OUT)),echo "make compare: skipped (OUT is the committed tree itself)",$(MAKE) --no-print-directory compare)
 
 # The regenerated tree beside the committed one, claim by claim, with each
 # claim's tolerance (experiments/compare.cpp): statistics and verdicts, not bits.

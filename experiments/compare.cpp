@@ -133,6 +133,10 @@ int main(int argc, char** argv) {
   app.add_option("--regenerated", regenerated, "the regenerated tree (make all, OUT)");
   CLI11_PARSE(app, argc, argv);
   try {
+    // A tree beside itself says nothing, and compare.md would land among the committed results.
+    if (std::filesystem::weakly_canonical(committed) == std::filesystem::weakly_canonical(regenerated))
+      throw std::invalid_argument("--committed and --regenerated are the same tree (" + committed +
+                                  "): compare a tree that make all wrote (OUT) with the committed one");
     std::ostringstream md;
     Tally tally;
     md << "# Regenerated beside committed\n\nWritten by `build/experiments/compare --committed " << committed

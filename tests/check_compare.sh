@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # make compare must find a regenerated tree equal to the committed one the
-# same, and name a wavelength beyond its tolerance and a changed verdict.
+# same, and name a wavelength beyond its tolerance and a changed verdict; the
+# committed tree beside itself is refused.
 #
 #   tests/check_compare.sh SOURCE_DIR BUILD_DIR   (CTest: compare_names_what_differs)
 set -euo pipefail
@@ -30,4 +31,9 @@ if "$compare" --committed data --regenerated "$scratch/regenerated" > "$scratch/
 fi
 grep -q '^| b | .*\*\*differs\*\*: λ\* by 20.0 %' "$scratch/changed.log" || { cat "$scratch/changed.log"; echo "check_compare: panel b not named"; exit 1; }
 grep -q '\*\*differs\*\*: verdict' "$scratch/changed.log" || { cat "$scratch/changed.log"; echo "check_compare: the verdict not named"; exit 1; }
-echo "check_compare: the same tree compares the same; a longer wavelength and a changed verdict are named"
+# The committed tree beside itself is refused, and writes nothing into it.
+if "$compare" --committed data --regenerated ./data > "$scratch/self.log" 2>&1 || [ -e data/compare.md ]; then
+  cat "$scratch/self.log"; echo "check_compare: the committed tree was compared with itself"; exit 1
+fi
+echo "check_compare: the same tree compares the same; a longer wavelength and a changed verdict are named;" \
+  "a tree beside itself is refused"
