@@ -6,7 +6,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps drivers test verify figures compare paper fss fig4-run mu mu-run soak soak-run regularisation regularisation-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare paper fss fig4-run mu mu-run soak soak-run regularisation regularisation-run restitution-law restitution-law-run aspect aspect-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -118,6 +118,8 @@ all: drivers
 	@$(MAKE) --no-print-directory mu-run
 	@$(MAKE) --no-print-directory soak-run
 	@$(MAKE) --no-print-directory regularisation-run
+	@$(MAKE) --no-print-directory restitution-law-run
+	@$(MAKE) --no-print-directory aspect-run
 	@$(MAKE) --no-print-directory gamma-c-run
 	@$(MAKE) --no-print-directory panel-f-run
 	$(BIN)/cost_error --data $(OUT) > /dev/null
@@ -162,7 +164,7 @@ fig1-quick-panels:
 	gnuplot -e "data='data/quick/fig1'; out='figures/quick/fig1'" figures/fig1.gp
 
 # The claim drivers and the runner, without the tests and benchmarks.
-DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex fss mu soak regularisation
+DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex fss mu soak regularisation restitution_law aspect_ratio
 drivers: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target $(DRIVERS)
@@ -243,6 +245,23 @@ regularisation: drivers
 
 regularisation-run: drivers
 	$(BIN)/regularisation run --jobs $(JOBS) --root $(OUT)
+
+# The low-speed restitution law (experiments/restitution_law.cpp,
+# configs/sweeps/restitution_law.toml): alpha and v0 stepped at the friction
+# point, beside its mu = 0.5 point; four points of Figure 2's cost at N = 5.42.
+restitution-law: drivers
+	$(BIN)/restitution_law verdict --root $(DATA)
+
+restitution-law-run: drivers
+	$(BIN)/restitution_law run --jobs $(JOBS) --root $(OUT)
+
+# The aspect ratio (experiments/aspect_ratio.cpp, configs/sweeps/aspect_ratio.toml):
+# two of Figure 2's shallow points in L = 200 D (P = 120000) beside L = 100 D.
+aspect: drivers
+	$(BIN)/aspect_ratio verdict --root $(DATA)
+
+aspect-run: drivers
+	$(BIN)/aspect_ratio run --jobs $(JOBS) --root $(OUT)
 
 # What a wavelength costs against its error, from the per-cycle states of the
 # Figure 1 panels of DATA (experiments/cost_error.cpp; seconds).

@@ -151,7 +151,8 @@ int main(int argc, char** argv) {
     for (const auto& [claim, title] : std::vector<std::pair<std::string, std::string>>{
              {"fig2", "Figure 2"}, {"eps_fit", "The fit of ε"}, {"mu", "Friction"}, {"fss", "The square-stripe crossover"}, {"gamma_c", "Γc"},
              {"panel_f", "Panel (f)"}, {"soak", "The soak"},
-             {"regularisation", "The regularisation study"}})
+             {"regularisation", "The regularisation study"}, {"restitution_law", "The restitution law"},
+             {"aspect_ratio", "The aspect ratio"}})
       compare_table(md, tally, title, committed, regenerated, claim + "/verdict.csv", "statement", judge_verdict);
     md << tally.same << " the same, " << tally.different << " different, " << tally.missing
        << " not regenerated yet.\n";

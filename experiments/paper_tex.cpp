@@ -137,7 +137,8 @@ void claims(std::ostream& out, const std::string& root) {
   std::ostringstream rows;
   for (const auto& [claim, title] : std::vector<std::pair<std::string, std::string>>{
            {"fig2", "Figure 2"}, {"eps_fit", "fit of $\\varepsilon$"}, {"mu", "friction $\\mu$"}, {"fss", "$f^*_{ss}$"}, {"gamma_c", "onset $\\Gamma_c$"},
-           {"panel_f", "panel (f)"}, {"soak", "soak of (e), (f)"}, {"regularisation", "regularisation study"}}) {
+           {"panel_f", "panel (f)"}, {"soak", "soak of (e), (f)"}, {"regularisation", "regularisation study"},
+           {"restitution_law", "restitution law $\\alpha$, $v_0$"}, {"aspect_ratio", "aspect ratio"}}) {
     const std::string path = root + "/" + claim + "/verdict.csv";
     if (!std::filesystem::exists(path)) {
       rows << title << " & \\multicolumn{7}{l}{not run yet} \\\\\n";

@@ -461,6 +461,15 @@ int main(int argc, char** argv) {
                "The sliding friction μ stepped at the paper's point (`make mu`, `make mu-run`); statements and "
                "tolerances in `experiments/mu.cpp`.",
                "configs/sweeps/mu.toml");
+      verdicts(md, "The low-speed restitution law, α and v0", root + "/restitution_law",
+               "α and v0 of e(v) = 1 - B v^α below v0 stepped at the friction point, each beside the paper's law, "
+               "the friction sweep's μ = 0.5 point (`make restitution-law`, `make restitution-law-run`); statements "
+               "and tolerances in `experiments/restitution_law.cpp`.",
+               "configs/sweeps/restitution_law.toml");
+      verdicts(md, "The aspect ratio", root + "/aspect_ratio",
+               "Two of Figure 2's shallow points in a box twice as wide, beside the same points in L = 100 D (`make "
+               "aspect`, `make aspect-run`); statements and tolerances in `experiments/aspect_ratio.cpp`.",
+               "configs/sweeps/aspect_ratio.toml");
       one_ball(md, root + "/one_ball");
       verdicts(md, "The crossover from squares to stripes, f*_ss", root + "/fss",
                "The class at Γ = 3 against f* at each depth, from the recorded points of the Figure 2 sweep and the "

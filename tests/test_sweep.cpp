@@ -247,6 +247,14 @@ TEST(Sweep, RegularisationQuickPresetRunsEndToEnd) {
   expect_quick_claim_runs(GRANULAR_REGULARISATION_BINARY, "regularisation", 12);
 }
 
+TEST(Sweep, RestitutionLawQuickPresetRunsEndToEnd) {
+  expect_quick_claim_runs(GRANULAR_RESTITUTION_LAW_BINARY, "restitution_law", 1);
+}
+
+TEST(Sweep, AspectRatioQuickPresetRunsEndToEnd) {
+  expect_quick_claim_runs(GRANULAR_ASPECT_RATIO_BINARY, "aspect_ratio", 1);
+}
+
 // The epsilon fit's verdict on hand-written rows of the paper preset's points:
 // a 30 % drop agrees, a 10 % drop differs, a flat layer has no wavelength, and
 // a point under 100 cycles does not count.
