@@ -7,9 +7,12 @@ namespace granular {
 
 std::map<double, RecordedWavelength> recorded_wavelengths(const Sweep& sweep, const CsvTable& summary,
                                                           double min_cycles,
-                                                          const std::function<double(const Scene&)>& parameter) {
+                                                          const std::function<double(const Scene&)>& parameter,
+                                                          const std::function<bool(const Scene&)>& include) {
   std::map<double, RecordedWavelength> out;
   for (std::size_t r = 0; r < summary.rows(); ++r) {
+    const Scene& scene = sweep.points[find_point(sweep, summary.cell(r, "point"))].scene;
+    if (include && !include(scene)) continue;
     const bool recorded =
         summary.cell(r, "settled") == "yes" || summary.number(r, "cycles") >= summary.number(r, "cap");
     std::printf("%-40s %s cycles: %s, lambda %s D (spread %s)%s\n", summary.cell(r, "point").c_str(),
@@ -17,7 +20,6 @@ std::map<double, RecordedWavelength> recorded_wavelengths(const Sweep& sweep, co
                 summary.cell(r, "lambda").c_str(), summary.cell(r, "lambda_spread").c_str(),
                 recorded ? "" : " (not recorded yet)");
     if (!recorded || summary.number(r, "cycles") < min_cycles) continue;
-    const Scene& scene = sweep.points[find_point(sweep, summary.cell(r, "point"))].scene;
     out[parameter(scene)] = {summary.cell(r, "pattern"), summary.number(r, "lambda"),
                              summary.number(r, "lambda_spread")};
   }

@@ -18,10 +18,12 @@ struct RecordedWavelength {
 
 // The rows of a sweep's summary.csv that are recorded (settled, or at their
 // cap) with at least min_cycles cycles, keyed by `parameter` of their point's
-// scene. Prints one line per row, recorded or not, as the claims report them.
+// scene; only the rows whose scene `include` accepts (all, if it is empty).
+// Prints one line per row included, recorded or not, as the claims report them.
 std::map<double, RecordedWavelength> recorded_wavelengths(const Sweep& sweep, const CsvTable& summary,
                                                           double min_cycles,
-                                                          const std::function<double(const Scene&)>& parameter);
+                                                          const std::function<double(const Scene&)>& parameter,
+                                                          const std::function<bool(const Scene&)>& include = {});
 
 struct RelativeChange {
   double value = 0.0, error = 0.0;  // 1 - to/from, and its standard error from the two spreads
