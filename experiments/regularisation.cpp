@@ -48,9 +48,9 @@ std::string exponent_text(double x) {
   return buffer;
 }
 
-// "floor 1e-04", or "floor off, TC 1e-04" (the floor off, the TC duration).
+// "floor 1e-04", or "floor off with TC 1e-04" (the floor off, the TC duration); no comma, as it is a CSV cell.
 std::string setting_of(const Scene& s) {
-  if (s.contact.min_rebound_speed == 0.0) return "floor off, TC " + exponent_text(s.tc_duration);
+  if (s.contact.min_rebound_speed == 0.0) return "floor off with TC " + exponent_text(s.tc_duration);
   return "floor " + exponent_text(s.contact.min_rebound_speed);
 }
 
@@ -112,7 +112,7 @@ int verdict(const Sweep& sweep) {
       v << "panel (" << panel << ") the floor's energy beside the dissipation (share per cycle),0,"
         << number_or_empty(share) << ",," << kEnergyShare << ',' << verdict << ',' << d.core_hours << '\n';
     }
-    for (const std::string setting : {"floor 1e-05", "floor off, TC 1e-04"}) {
+    for (const std::string setting : {"floor 1e-05", "floor off with TC 1e-04"}) {
       const auto it = settings.find(setting);
       std::string class_verdict = "not yet decided", lambda_verdict = "not yet decided", ours, change, error;
       double cost = it == settings.end() ? 0.0 : it->second.core_hours;

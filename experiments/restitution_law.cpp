@@ -64,7 +64,7 @@ int verdict(const Sweep& sweep) {
     << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
   for (std::size_t r = 0; r < t.rows(); ++r) {
     const Scene& scene = sweep.points[find_point(sweep, t.cell(r, "point"))].scene;
-    const std::string law = "alpha " + fixed(scene.contact.restitution.alpha, 2) + ", v0 " +
+    const std::string law = "alpha " + fixed(scene.contact.restitution.alpha, 2) + " and v0 " +
                             fixed(scene.contact.restitution.v0, 3);
     const Reading here = reading(t, r);
     std::string class_verdict = "not yet decided", lambda_verdict = "not yet decided", change, error;

@@ -226,7 +226,11 @@ void expect_quick_claim_runs(const std::string& binary, const std::string& claim
   ASSERT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
   const CsvTable t = CsvTable::read(out.str("quick/" + claim + "/summary.csv"));
   EXPECT_EQ(t.rows(), steps);
-  EXPECT_TRUE(std::filesystem::exists(out.str("quick/" + claim + "/verdict.csv")));
+  // A well-formed table, as the report and the paper read it (a statement with
+  // an unquoted comma in it once was not).
+  const CsvTable verdict = CsvTable::read(out.str("quick/" + claim + "/verdict.csv"));
+  EXPECT_GE(verdict.rows(), 1u);
+  EXPECT_TRUE(verdict.has("verdict"));
 }
 
 TEST(Sweep, GammaCQuickPresetRunsItsRampEndToEnd) {
