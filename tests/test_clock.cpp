@@ -79,6 +79,7 @@ Scene still_plate_scene() {
 
 void expect_same_states(const Simulation& a, const Simulation& b) {
   ASSERT_EQ(a.local_time(), b.local_time());
+  EXPECT_EQ(a.positions_now(), b.positions_now());  // on the local clock: the same bits, whatever the origin
   for (std::size_t i = 0; i < a.particles().size(); ++i) {
     EXPECT_EQ(a.particles()[i].position, b.particles()[i].position) << i;
     EXPECT_EQ(a.particles()[i].velocity, b.particles()[i].velocity) << i;

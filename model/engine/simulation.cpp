@@ -402,8 +402,15 @@ std::vector<Vec3> Simulation::velocities_at(double t) const {
   return out;
 }
 
+std::vector<Vec3> Simulation::positions_now() const {
+  std::vector<Vec3> out;
+  out.reserve(particles_.size());
+  for (const Particle& p : particles_) out.push_back(p.position_at(now_, gravity_));
+  return out;
+}
+
 double Simulation::deepest_overlap_now() const {
-  const std::vector<Vec3> r = positions_at(time());
+  const std::vector<Vec3> r = positions_now();
   const double plate = plate_.height(now_);
   double deepest = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {

@@ -133,6 +133,9 @@ class Simulation {
   // Every sphere brought to (absolute) time t >= the latest stamp without changing the stored states.
   [[nodiscard]] std::vector<Vec3> positions_at(double t) const;
   [[nodiscard]] std::vector<Vec3> velocities_at(double t) const;
+  // The same at the clock's present, on the local clock: exact where time() is
+  // rounded (a shifted clock stopped at an event, not at a time asked for).
+  [[nodiscard]] std::vector<Vec3> positions_now() const;
   // The deepest overlap now, sphere-sphere or sphere-boundary, by a scan of neighbour cells.
   [[nodiscard]] double deepest_overlap_now() const;
   // The deepest overlap at a contact since the last call (or the start), and a new window.

@@ -206,7 +206,7 @@ void validate_overlaps(const std::string& path, const Simulation& sim) {
     fail(deepest, "(each other or a boundary)");
   const Particles& ps = sim.particles();
   if (ps.size() > all_pairs_up_to) return;
-  const std::vector<Vec3> r = sim.positions_at(sim.time());
+  const std::vector<Vec3> r = sim.positions_now();
   const bool periodic = sim.scene().container == Container::periodic_gas;
   const double L = sim.scene().box;
   for (std::size_t i = 0; i < ps.size(); ++i)
