@@ -93,6 +93,21 @@ TEST(RunnerSafety, AFolderHoldingARunIsRefusedUnlessToldToResumeOrOverwrite) {
 }
 
 // A run that resumes needs a run to resume; an empty folder starts afresh.
+// The run's CPU time, summed over its sessions like its wall time, and never
+// more than it (one thread); unknown (NaN) from a checkpoint written before it
+// was counted.
+TEST(RunnerSafety, ARunCountsItsCpuTimeOverEverySession) {
+  TempFolder tmp;
+  const std::string folder = tmp.str("run");
+  const RunResult first = run_scene(small_run(2), {.folder = folder, .progress = false});
+  EXPECT_GT(first.record.cpu_seconds, 0.0);
+  EXPECT_LE(first.record.cpu_seconds, first.record.wall_seconds + 0.05);
+  const RunResult more = run_scene(small_run(4), {.folder = folder, .resume = true, .progress = false});
+  EXPECT_GT(more.record.cpu_seconds, first.record.cpu_seconds);
+  EXPECT_LE(more.record.cpu_seconds, more.record.wall_seconds + 0.05);
+  EXPECT_EQ(read_run_record(H5File::open_read(checkpoint_path(folder))).cpu_seconds, more.record.cpu_seconds);
+}
+
 TEST(RunnerSafety, ResumeInAFolderWithoutARunStartsAfresh) {
   TempFolder tmp;
   const RunResult r = run_scene(small_run(1), {.folder = tmp.str("new"), .resume = true, .progress = false});

@@ -162,6 +162,7 @@ void validate_record(const std::string& path, const Scene& scene, const RunRecor
   const std::int64_t per_cycle = scene.samples_per_cycle;
   if (record.next_sample < 1) fail("continues at sample " + std::to_string(record.next_sample) + " (allowed >= 1)");
   if (!(std::isfinite(record.wall_seconds) && record.wall_seconds >= 0.0)) fail("has a wall time that is not >= 0");
+  if (!(std::isnan(record.cpu_seconds) || record.cpu_seconds >= 0.0)) fail("has a CPU time that is not >= 0");
   if (record.next_sample == 1 && record.cycles.empty()) return;
   const std::int64_t done = record.next_sample - 1;
   if (static_cast<std::int64_t>(record.cycles.size()) != done / per_cycle)
@@ -255,6 +256,7 @@ void save_checkpoint(const std::string& path, const Simulation& sim, const RunRe
     f.set_attribute("/", "commit", build_commit());  // provenance of the latest session
     f.set_attribute("/", "machine", machine_class());
     f.set_attribute("/", "wall_seconds", record.wall_seconds);
+    f.set_attribute("/", "cpu_seconds", record.cpu_seconds);
     f.set_attribute("/", "next_sample", record.next_sample);
 
     f.write_dataset<double>("/particles/position", flatten(ps, &Particle::position), {n, 3}, {.unit = unit::length});
@@ -414,6 +416,8 @@ Restored load_checkpoint(const std::string& path, const Scene& scene) {
 RunRecord read_run_record(const H5File& f) {
   RunRecord record;
   record.wall_seconds = f.read_attribute<double>("/", "wall_seconds");
+  record.cpu_seconds = f.has_attribute("/", "cpu_seconds") ? f.read_attribute<double>("/", "cpu_seconds")
+                                                           : std::numeric_limits<double>::quiet_NaN();
   record.next_sample = f.read_attribute<std::int64_t>("/", "next_sample");
   const auto cyc = f.read_dataset<std::int64_t>("/cycles/cycle").values;
   const auto ct = f.read_dataset<double>("/cycles/time").values;

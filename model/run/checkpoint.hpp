@@ -57,6 +57,10 @@ struct RunRecord {
   std::vector<CycleRecord> cycles;
   std::int64_t next_sample = 1;  // the run continues at t = next_sample T / samples_per_cycle
   double wall_seconds = 0.0;     // total so far, over every session
+  // The process CPU time the run took, over every session: its cost where the
+  // wall time also counts other work on the cores (or a stopped process). NaN:
+  // unknown (a checkpoint written before it was counted).
+  double cpu_seconds = 0.0;
 };
 
 class H5File;

@@ -13,6 +13,7 @@
 
 #include "model/io/atomic_file.hpp"
 #include "model/io/hdf5_file.hpp"
+#include "model/io/provenance.hpp"
 #include "model/engine/initial_condition.hpp"
 #include "model/run/scene_file.hpp"
 
@@ -195,6 +196,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, const Observe
   const auto wall = [&] {
     return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
+  const double cpu_before = record.cpu_seconds, cpu_start = process_cpu_seconds();
+  const auto cpu = [&] { return cpu_before + (process_cpu_seconds() - cpu_start); };
   auto last_checkpoint = wall_start;
   const auto checkpoint = [&] {
     write_outputs(options, *sim, record);
@@ -224,6 +227,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, const Observe
     if (s % per_cycle == 0) {
       const std::int64_t cycle = s / per_cycle;
       record.wall_seconds = wall();
+      record.cpu_seconds = cpu();
       record.cycles.push_back({cycle, t, record.wall_seconds, sim->counts(), sim->close_overlap_window()});
       if (scene.checkpoint_every > 0 && cycle % scene.checkpoint_every == 0 && s != last_sample) {
         checkpoint();
@@ -233,6 +237,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, const Observe
     if (!written && scene.checkpoint_minutes > 0.0 && s != last_sample &&
         minutes_since_checkpoint() >= scene.checkpoint_minutes) {
       record.wall_seconds = wall();
+      record.cpu_seconds = cpu();
       checkpoint();
     }
     progress.show(s / per_cycle, scene.cycles, t, sim->counts().all(), wall() - wall_before);
@@ -243,6 +248,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, const Observe
   }
   progress.done();
   record.wall_seconds = wall();
+  record.cpu_seconds = cpu();
   write_outputs(options, *sim, record);
   result.record = record;
   result.counts = sim->counts();

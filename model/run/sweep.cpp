@@ -330,6 +330,7 @@ int run_sweep_point(const Sweep& sweep, std::size_t index, bool simulate, const 
       .add("peak_fraction", w.peak_fraction).add("strongest_phase", phase)
       .add("collisions_per_particle_per_cycle", w.contacts_per_particle_per_cycle).add("wall_s", wall)
       .add("wall_s_per_cycle", cycles > 0 ? wall / cycles : 0.0).add("core_hours", wall / 3600.0)
+      .add("cpu_hours", run.run.cpu_seconds / 3600.0)
       .add("deepest_overlap", run.diagnostics.deepest_overlap)
       .add("floor_kicks", static_cast<std::int64_t>(run.diagnostics.floor_kicks))
       .add("floor_energy", run.diagnostics.floor_energy)
@@ -368,7 +369,7 @@ std::vector<std::string> write_sweep_summary(const Sweep& sweep) {
                      "; one row per point (points/NAME.row.csv)\n"
                      "# units: box, depth, lambda, lambda_spread, deepest_overlap in D; gamma, f_star, lambda_star, "
                      "lambda_over_box, q2, q4, q6 dimensionless; contrast in D; wall_s, wall_s_per_cycle in s; "
-                     "core_hours in h; floor_energy, collision_loss in m g D; lambda_spread is the standard "
+                     "core_hours (wall) and cpu_hours (the process's CPU time) in h; floor_energy, collision_loss in m g D; lambda_spread is the standard "
                      "deviation of the per-cycle wavelength over the last settle window\n";
   if (header.empty()) header = {"point"};  // none recorded yet: a table with no rows
   for (std::size_t k = 0; k < header.size(); ++k) text += (k ? "," : "") + header[k];
