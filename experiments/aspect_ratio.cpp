@@ -28,8 +28,7 @@ constexpr double kLambdaTolerance = 0.05;  // relative
 constexpr double kMinCycles = 100;         // as Figure 2's points
 
 bool recorded(const CsvTable& t, std::size_t r) {
-  return (t.cell(r, "settled") == "yes" || t.number(r, "cycles") >= t.number(r, "cap")) &&
-         t.number(r, "cycles") >= kMinCycles;
+  return row_recorded(t, r) && t.number(r, "cycles") >= kMinCycles;
 }
 
 int verdict(const Sweep& sweep) {

@@ -32,6 +32,7 @@
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
 #include "model/observe/broken_line_fit.hpp"
+#include "model/run/recorded.hpp"
 #include "model/run/sweep_cli.hpp"
 
 using namespace granular;
@@ -61,7 +62,7 @@ int verdict(const Sweep& sweep) {
   double core_hours = 0.0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
     core_hours += t.number(r, "core_hours");
-    const bool recorded = t.cell(r, "settled") == "yes" || t.number(r, "cycles") >= t.number(r, "cap");
+    const bool recorded = row_recorded(t, r);
     if (!recorded || t.number(r, "cycles") < kMinCycles) {
       ++not_settled;
       continue;

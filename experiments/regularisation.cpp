@@ -23,6 +23,7 @@
 
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/run/recorded.hpp"
 #include "model/run/sweep_cli.hpp"
 
 using namespace granular;
@@ -61,7 +62,7 @@ int verdict(const Sweep& sweep) {
   double core_hours = 0.0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
     core_hours += t.number(r, "core_hours");
-    const bool recorded = t.cell(r, "settled") == "yes" || t.number(r, "cycles") >= t.number(r, "cap");
+    const bool recorded = row_recorded(t, r);
     const Scene& scene = sweep.points[find_point(sweep, t.cell(r, "point"))].scene;
     const double cycles = t.number(r, "cycles");
     std::printf("%-62s %4.0f cycles%s: %s at %s, lambda %s D, %s collisions per sphere per cycle, floor %s and "

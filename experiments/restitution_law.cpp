@@ -37,8 +37,7 @@ struct Reading {
 };
 
 Reading reading(const CsvTable& t, std::size_t r) {
-  const bool recorded = (t.cell(r, "settled") == "yes" || t.number(r, "cycles") >= t.number(r, "cap")) &&
-                        t.number(r, "cycles") >= kMinCycles;
+  const bool recorded = row_recorded(t, r) && t.number(r, "cycles") >= kMinCycles;
   return {recorded, t.cell(r, "pattern"), t.number(r, "lambda"), t.number(r, "lambda_spread"),
           t.number(r, "core_hours")};
 }

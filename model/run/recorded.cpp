@@ -5,6 +5,10 @@
 
 namespace granular {
 
+bool row_recorded(const CsvTable& summary, std::size_t row) {
+  return summary.cell(row, "settled") == "yes" || summary.number(row, "cycles") >= summary.number(row, "cap");
+}
+
 std::map<double, RecordedWavelength> recorded_wavelengths(const Sweep& sweep, const CsvTable& summary,
                                                           double min_cycles,
                                                           const std::function<double(const Scene&)>& parameter,
@@ -13,8 +17,7 @@ std::map<double, RecordedWavelength> recorded_wavelengths(const Sweep& sweep, co
   for (std::size_t r = 0; r < summary.rows(); ++r) {
     const Scene& scene = sweep.points[find_point(sweep, summary.cell(r, "point"))].scene;
     if (include && !include(scene)) continue;
-    const bool recorded =
-        summary.cell(r, "settled") == "yes" || summary.number(r, "cycles") >= summary.number(r, "cap");
+    const bool recorded = row_recorded(summary, r);
     std::printf("%-40s %s cycles: %s, lambda %s D (spread %s)%s\n", summary.cell(r, "point").c_str(),
                 summary.cell(r, "cycles").c_str(), summary.cell(r, "pattern").c_str(),
                 summary.cell(r, "lambda").c_str(), summary.cell(r, "lambda_spread").c_str(),

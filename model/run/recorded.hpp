@@ -11,6 +11,10 @@
 
 namespace granular {
 
+// A row of a sweep's summary.csv is recorded when it says it settled or it
+// ran its cap (sweep.hpp's point_recorded, read from the summary).
+[[nodiscard]] bool row_recorded(const CsvTable& summary, std::size_t row);
+
 struct RecordedWavelength {
   std::string pattern;                  // "flat": no wavelength
   double lambda = 0.0, spread = 0.0;    // D; spread: over the last settle window
