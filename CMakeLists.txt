@@ -29,6 +29,19 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
 
+# The claims with a sweep of their own, from configs/claims.csv (the one place a
+# claim is registered): their drivers are built in experiments/, and tests/
+# runs each one's quick preset and make verify with them.
+set(claims_file "${CMAKE_CURRENT_SOURCE_DIR}/configs/claims.csv")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${claims_file}")
+file(READ "${claims_file}" claims_text)
+string(REGEX MATCHALL "\n[a-z0-9_]+,[^,\n]*,configs/sweeps/" claim_heads "${claims_text}")
+set(GRANULAR_SWEEP_CLAIMS "")
+foreach(head IN LISTS claim_heads)
+  string(REGEX MATCH "[a-z0-9_]+" claim "${head}")
+  list(APPEND GRANULAR_SWEEP_CLAIMS "${claim}")
+endforeach()
+
 add_subdirectory(model)
 add_subdirectory(experiments)
 add_subdirectory(bench)

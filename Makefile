@@ -6,7 +6,19 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 BIN := $(BUILD)/experiments
 
-.PHONY: build deps drivers test verify figures compare paper fss fig4-run mu mu-run soak soak-run regularisation regularisation-run restitution-law restitution-law-run aspect aspect-run fig1-quick-panels eps-fit eps-fit-run test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep all quick fig1 fig1-quick fig2 fig2-run fig2-quick cost-error gamma-c gamma-c-run panel-f panel-f-run fig4 fig4-quick one-ball report clean
+# The claims judged by a sweep of their own (configs/claims.csv, the one place
+# a claim is registered), as CLAIM:TARGET:FIGURE. For each, make TARGET
+# reprints the verdict from the recorded points of DATA in seconds (and redraws
+# figures/FIGURE.gp, where it has one); make TARGET-run runs the points of its
+# sweep not yet recorded in OUT (hours at paper scale; JOBS at a time, each
+# resuming its checkpoint), then does the same for OUT. What each runs, and its
+# cost: configs/sweeps/CLAIM.toml, scripts/plan-all, the report.
+SWEEP_CLAIMS := $(shell . scripts/claims.sh && sweep_claim_rows configs/claims.csv)
+claim_driver = $(word 1,$(subst :, ,$(1)))
+claim_target = $(word 2,$(subst :, ,$(1)))
+claim_figure = $(word 3,$(subst :, ,$(1)))
+
+.PHONY: build deps drivers test verify figures compare paper fss fig4-run fig1-quick-panels test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep all quick fig1 fig1-quick fig2-quick cost-error fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -41,7 +53,7 @@ paper: drivers
 # Every figure redrawn from the committed data (seconds).
 figures:
 	gnuplot -e "data='data/fig1'; out='figures/fig1'" figures/fig1.gp
-	gnuplot -e "data='data/fig2'; fig1='data/fig1'; out='figures/fig2'" figures/fig2.gp
+	gnuplot -e "data='data/fig2'; out='figures/fig2'" figures/fig2.gp
 	gnuplot -e "data='data/fig4'; out='figures/fig4'" figures/fig4.gp
 
 # The long validations, opt-in.
@@ -113,15 +125,7 @@ all: drivers
 	@BUILD=$(BUILD) scripts/plan-all $(OUT) $(JOBS)
 	@$(MAKE) --no-print-directory fig1
 	@$(MAKE) --no-print-directory fig4-run
-	@$(MAKE) --no-print-directory fig2-run
-	@$(MAKE) --no-print-directory eps-fit-run
-	@$(MAKE) --no-print-directory mu-run
-	@$(MAKE) --no-print-directory soak-run
-	@$(MAKE) --no-print-directory regularisation-run
-	@$(MAKE) --no-print-directory restitution-law-run
-	@$(MAKE) --no-print-directory aspect-run
-	@$(MAKE) --no-print-directory gamma-c-run
-	@$(MAKE) --no-print-directory panel-f-run
+	@$(foreach c,$(SWEEP_CLAIMS),$(MAKE) --no-print-directory $(call claim_target,$(c))-run &&) true
 	$(BIN)/cost_error --data $(OUT) > /dev/null
 	$(BIN)/one_ball --out $(OUT)/one_ball > /dev/null
 	$(BIN)/fss --root $(OUT)
@@ -164,7 +168,7 @@ fig1-quick-panels:
 	gnuplot -e "data='data/quick/fig1'; out='figures/quick/fig1'" figures/fig1.gp
 
 # The claim drivers and the runner, without the tests and benchmarks.
-DRIVERS := granular fig1 fig2 fig4 eps_fit gamma_c panel_f cost_error one_ball report same_result compare paper_tex fss mu soak regularisation restitution_law aspect_ratio
+DRIVERS := granular fig1 fig4 cost_error one_ball report same_result compare paper_tex $(foreach c,$(SWEEP_CLAIMS),$(call claim_driver,$(c))) fss
 drivers: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target $(DRIVERS)
@@ -190,78 +194,21 @@ fig4-quick: drivers
 	$(BIN)/fig4 --preset quick
 	gnuplot -e "data='data/quick/fig4'; out='figures/quick/fig4'" figures/fig4.gp
 
-# Figure 2: the sweep of configs/sweeps/fig2.toml (experiments/fig2.cpp). fig2
-# redraws it and reprints its verdicts from the recorded points of DATA in
-# seconds; fig2-run runs the points not yet recorded in OUT (tens of core-hours
-# at paper scale; JOBS at a time, each resuming its checkpoint), then redraws.
-fig2: drivers
-	$(BIN)/fig2 verdict --root $(DATA)
-	@mkdir -p $(call figures_of,$(DATA))
-	gnuplot -e "data='$(DATA)/fig2'; fig1='$(DATA)/fig1'; out='$(call figures_of,$(DATA))/fig2'" figures/fig2.gp
+define sweep_claim_targets
+.PHONY: $(2) $(2)-run
+$(2): drivers
+	$$(BIN)/$(1) verdict --root $$(DATA)
+$(if $(3),	@mkdir -p $$(call figures_of,$$(DATA))
+	gnuplot -e "data='$$(DATA)/$(1)'; out='$$(call figures_of,$$(DATA))/$(3)'" figures/$(3).gp)
 
-fig2-run: drivers
-	$(BIN)/fig2 run --jobs $(JOBS) --root $(OUT)
-	@$(MAKE) --no-print-directory fig2 DATA=$(OUT)
+$(2)-run: drivers
+	$$(BIN)/$(1) run --jobs $$(JOBS) --root $$(OUT)
+$(if $(3),	@$$(MAKE) --no-print-directory $(2) DATA=$$(OUT))
+endef
+$(foreach c,$(SWEEP_CLAIMS),$(eval $(call sweep_claim_targets,$(call claim_driver,$(c)),$(call claim_target,$(c)),$(call claim_figure,$(c)))))
 
 fig2-quick: drivers
 	$(BIN)/fig2 run --preset quick --jobs $(JOBS)
-
-# The fit of epsilon (experiments/eps_fit.cpp, configs/sweeps/eps_fit.toml):
-# eps-fit reprints the verdict from the recorded points of DATA (seconds);
-# eps-fit-run runs the four values of epsilon at Gamma = 3, f* = 0.205,
-# N = 2.71 into OUT (about a core-hour).
-eps-fit: drivers
-	$(BIN)/eps_fit verdict --root $(DATA)
-
-eps-fit-run: drivers
-	$(BIN)/eps_fit run --jobs $(JOBS) --root $(OUT)
-
-# The friction sensitivity (experiments/mu.cpp, configs/sweeps/mu.toml): mu
-# reprints the verdict from the recorded points of DATA (seconds); mu-run runs
-# mu = 0, 0.25, 0.5, 0.75 at Gamma = 3, f* = 0.534, N = 5.42 into OUT (hours).
-mu: drivers
-	$(BIN)/mu verdict --root $(DATA)
-
-mu-run: drivers
-	$(BIN)/mu run --jobs $(JOBS) --root $(OUT)
-
-# The soak of panels (e) and (f) in L = 40 D (experiments/soak.cpp,
-# configs/sweeps/soak.toml): soak reprints the verdict from the recorded points
-# of DATA; soak-run runs the four points of 500 cycles into OUT (about a
-# core-hour).
-soak: drivers
-	$(BIN)/soak verdict --root $(DATA)
-
-soak-run: drivers
-	$(BIN)/soak run --jobs $(JOBS) --root $(OUT)
-
-# The regularisation study at panels (e) and (f) in L = 60 D
-# (experiments/regularisation.cpp, configs/sweeps/regularisation.toml): the
-# rebound floor at its default, ten times lower and off (with TC), two seeds
-# each. regularisation reprints the verdict from DATA; regularisation-run runs
-# its twelve points into OUT (about seven core-hours).
-regularisation: drivers
-	$(BIN)/regularisation verdict --root $(DATA)
-
-regularisation-run: drivers
-	$(BIN)/regularisation run --jobs $(JOBS) --root $(OUT)
-
-# The low-speed restitution law (experiments/restitution_law.cpp,
-# configs/sweeps/restitution_law.toml): alpha and v0 stepped at the friction
-# point, beside its mu = 0.5 point; four points of Figure 2's cost at N = 5.42.
-restitution-law: drivers
-	$(BIN)/restitution_law verdict --root $(DATA)
-
-restitution-law-run: drivers
-	$(BIN)/restitution_law run --jobs $(JOBS) --root $(OUT)
-
-# The aspect ratio (experiments/aspect_ratio.cpp, configs/sweeps/aspect_ratio.toml):
-# two of Figure 2's shallow points in L = 200 D (P = 120000) beside L = 100 D.
-aspect: drivers
-	$(BIN)/aspect_ratio verdict --root $(DATA)
-
-aspect-run: drivers
-	$(BIN)/aspect_ratio run --jobs $(JOBS) --root $(OUT)
 
 # What a wavelength costs against its error, from the per-cycle states of the
 # Figure 1 panels of DATA (experiments/cost_error.cpp; seconds).
@@ -272,24 +219,6 @@ cost-error: drivers
 # (experiments/fss.cpp; seconds, no runs of its own).
 fss: drivers
 	$(BIN)/fss --root $(DATA)
-
-# The onset of f/2 patterns (experiments/gamma_c.cpp): Gamma ramped up and down
-# at three f* (configs/sweeps/gamma_c.toml). gamma-c reprints the verdict from
-# the recorded steps of DATA (seconds); gamma-c-run runs the ramps into OUT (hours).
-gamma-c: drivers
-	$(BIN)/gamma_c verdict --root $(DATA)
-
-gamma-c-run: drivers
-	$(BIN)/gamma_c run --jobs $(JOBS) --root $(OUT)
-
-# Figure 1 panel (f) reached by ramps of Gamma from above and from below
-# (experiments/panel_f.cpp, configs/sweeps/panel_f.toml): the verdict from the
-# recorded steps of DATA (seconds), and the ramps into OUT (hours at paper scale).
-panel-f: drivers
-	$(BIN)/panel_f verdict --root $(DATA)
-
-panel-f-run: drivers
-	$(BIN)/panel_f run --jobs $(JOBS) --root $(OUT)
 
 # The transition claims gamma-c, fss, gamma-c2 and fss2 on the one-ball model of
 # the paper's heuristics (experiments/one_ball.cpp): builds only its driver and

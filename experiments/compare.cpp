@@ -24,6 +24,7 @@
 
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/run/claims.hpp"
 
 using namespace granular;
 
@@ -148,12 +149,10 @@ int main(int argc, char** argv) {
     compare_table(md, tally, "Figure 4", committed, regenerated, "fig4/tgtd.csv", "panel", judge_timing);
     compare_table(md, tally, "The one-ball model", committed, regenerated, "one_ball/summary.csv", "quantity",
                   judge_model);
-    for (const auto& [claim, title] : std::vector<std::pair<std::string, std::string>>{
-             {"fig2", "Figure 2"}, {"eps_fit", "The fit of ε"}, {"mu", "Friction"}, {"fss", "The square-stripe crossover"}, {"gamma_c", "Γc"},
-             {"panel_f", "Panel (f)"}, {"soak", "The soak"},
-             {"regularisation", "The regularisation study"}, {"restitution_law", "The restitution law"},
-             {"aspect_ratio", "The aspect ratio"}})
-      compare_table(md, tally, title, committed, regenerated, claim + "/verdict.csv", "statement", judge_verdict);
+    const CsvTable claims = CsvTable::read(kClaimsFile);
+    for (std::size_t r = 0; r < claims.rows(); ++r)
+      compare_table(md, tally, claims.cell(r, "title"), committed, regenerated,
+                    claims.cell(r, "claim") + "/verdict.csv", "statement", judge_verdict);
     md << tally.same << " the same, " << tally.different << " different, " << tally.missing
        << " not regenerated yet.\n";
     std::filesystem::create_directories(regenerated);

@@ -19,6 +19,7 @@
 #include "model/engine/scene.hpp"
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/run/claims.hpp"
 
 using namespace granular;
 
@@ -135,10 +136,10 @@ std::string commits(const std::string& summary) {
 
 void claims(std::ostream& out, const std::string& root) {
   std::ostringstream rows;
-  for (const auto& [claim, title] : std::vector<std::pair<std::string, std::string>>{
-           {"fig2", "Figure 2"}, {"eps_fit", "fit of $\\varepsilon$"}, {"mu", "friction $\\mu$"}, {"fss", "$f^*_{ss}$"}, {"gamma_c", "onset $\\Gamma_c$"},
-           {"panel_f", "panel (f)"}, {"soak", "soak of (e), (f)"}, {"regularisation", "regularisation study"},
-           {"restitution_law", "restitution law $\\alpha$, $v_0$"}, {"aspect_ratio", "aspect ratio"}}) {
+  const CsvTable registry = CsvTable::read(kClaimsFile);
+  for (std::size_t c = 0; c < registry.rows(); ++c) {
+    const std::string& claim = registry.cell(c, "claim");
+    const std::string& title = registry.cell(c, "tex");
     const std::string path = root + "/" + claim + "/verdict.csv";
     if (!std::filesystem::exists(path)) {
       rows << title << " & \\multicolumn{7}{l}{not run yet} \\\\\n";

@@ -23,6 +23,7 @@
 #include "model/engine/scene.hpp"
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/run/claims.hpp"
 #include "model/run/sweep.hpp"
 
 using namespace granular;
@@ -285,6 +286,23 @@ void verdicts(std::ostream& md, const std::string& title, const std::string& dir
   md << "\n";
 }
 
+// Every claim of the registry (configs/claims.csv) in its order: what it runs,
+// the make targets that rewrite it, its verdicts and its figure, if it has one.
+void claims(std::ostream& md, const std::string& root, const std::string& figures) {
+  const CsvTable registry = CsvTable::read(kClaimsFile);
+  for (std::size_t r = 0; r < registry.rows(); ++r) {
+    const std::string& claim = registry.cell(r, "claim");
+    const std::string& target = registry.cell(r, "target");
+    const std::string& sweep = registry.cell(r, "sweep");
+    const std::string& figure = registry.cell(r, "figure");
+    const std::string make = sweep.empty() ? " `make " + target + "` recomputes it from those points."
+                                           : " `make " + target + "` reprints it from the recorded points, `make " +
+                                                 target + "-run` runs those not yet recorded.";
+    verdicts(md, registry.cell(r, "title"), root + "/" + claim, registry.cell(r, "what") + make, sweep);
+    if (!figure.empty()) md << "![" << registry.cell(r, "title") << "](" << figures << figure << ".png)\n\n";
+  }
+}
+
 // The one-ball model's transition claims (DIR/summary.csv: data/one_ball from make one-ball, or the quick preset's).
 void one_ball(std::ostream& md, const std::string& dir) {
   md << "## The transitions on the one-ball model\n\n";
@@ -447,53 +465,9 @@ int main(int argc, char** argv) {
     else quick_figure1(md, root, figures + "fig1.png");
     figure4(md, root + (paper ? "/fig4" : "/quick/fig4"), root + (paper ? "/fig1" : "/quick/fig1"), figures + "fig4.png");
     if (paper) {
-      verdicts(md, "Figure 2: the wavelength against f* at two depths", root + "/fig2",
-               "λ* = λ/H against f* at two depths (`make fig2` redraws it from the recorded points, `make fig2-run` "
-               "runs those not yet recorded). The statements and their tolerances, fixed before the runs, are in "
-               "`experiments/fig2.cpp`.",
-               "configs/sweeps/fig2.toml");
-      md << "![Figure 2](" << figures << "fig2.png)\n\n";
-      verdicts(md, "The fit of ε", root + "/eps_fit",
-               "The high-speed restitution ε stepped at the paper's fit point (`make eps-fit`, `make eps-fit-run`). "
-               "The statements and their tolerances are in `experiments/eps_fit.cpp`.",
-               "configs/sweeps/eps_fit.toml");
-      verdicts(md, "Friction, μ", root + "/mu",
-               "The sliding friction μ stepped at the paper's point (`make mu`, `make mu-run`); statements and "
-               "tolerances in `experiments/mu.cpp`.",
-               "configs/sweeps/mu.toml");
-      verdicts(md, "The low-speed restitution law, α and v0", root + "/restitution_law",
-               "α and v0 of e(v) = 1 - B v^α below v0 stepped at the friction point, each beside the paper's law, "
-               "the friction sweep's μ = 0.5 point (`make restitution-law`, `make restitution-law-run`); statements "
-               "and tolerances in `experiments/restitution_law.cpp`.",
-               "configs/sweeps/restitution_law.toml");
-      verdicts(md, "The aspect ratio", root + "/aspect_ratio",
-               "Two of Figure 2's shallow points in a box twice as wide, beside the same points in L = 100 D (`make "
-               "aspect`, `make aspect-run`); statements and tolerances in `experiments/aspect_ratio.cpp`.",
-               "configs/sweeps/aspect_ratio.toml");
       one_ball(md, root + "/one_ball");
-      verdicts(md, "The crossover from squares to stripes, f*_ss", root + "/fss",
-               "The class at Γ = 3 against f* at each depth, from the recorded points of the Figure 2 sweep and the "
-               "settled Figure 1 panels (`experiments/fss.cpp`, `make fss`; its points in `" + root +
-                   "/fss/summary.csv`), beside the one-ball model's f*_ss above.");
-      verdicts(md, "The onset of f/2 patterns, Γc", root + "/gamma_c",
-               "Γ ramped up from a flat layer and back down, each step from the final state of the last (`make "
-               "gamma-c`, `make gamma-c-run`), beside the one-ball model's marginal Γ.",
-               "configs/sweeps/gamma_c.toml");
-      verdicts(md, "Panel (f) reached by hysteresis", root + "/panel_f",
-               "Γ stepped down to panel (f)'s from above the f/4 onset and up to it from below (`make panel-f`, "
-               "`make panel-f-run`).",
-               "configs/sweeps/panel_f.toml");
-      verdicts(md, "The soak of the hardest scenes", root + "/soak",
-               "Panels (e) and (f), where the layer rests on the plate longest and the rebound floor acts most, "
-               "run to their cap with two seeds each (`make soak`, `make soak-run`; `experiments/soak.cpp`).",
-               "configs/sweeps/soak.toml");
+      claims(md, root, figures);
       shallow(md, root);
-      verdicts(md, "The regularisation study", root + "/regularisation",
-               "The rebound floor at its default, ten times lower and off (with the TC rule in its place) where it "
-               "acts most, panels (e) and (f), two seeds per setting (`make regularisation`, `make "
-               "regularisation-run`): class, period and λ against the default's, and the energy the floor adds "
-               "beside what the contacts dissipate. Statements and tolerances in `experiments/regularisation.cpp`.",
-               "configs/sweeps/regularisation.toml");
       embedded(md, "The earlier regularisation study", root + "/regularisation/summary.txt",
                "Scene (b)'s drive in L = 40 D for 60 unsettled cycles under each rebound floor and TC setting, one "
                "seed each beside a second seed of the default (`scripts/regularisation-study`), before the "

@@ -2,15 +2,16 @@
 # against f* at Gamma = 3, for N = 2.71 and N = 5.42, with error bars, and the
 # Figure 1 panels (a) and (b) (Gamma = 3, N = 5.42) marked.
 #
-#   gnuplot -e "data='data/fig2'; fig1='data/fig1'; out='figures/fig2'" figures/fig2.gp
+#   gnuplot -e "data='data/fig2'; out='figures/fig2'" figures/fig2.gp
 #
 # Reads data/curve.csv (written by `fig2 verdict`: depth, f_star, lambda_star,
 # sigma, seeds; the settled patterned points with lambda <= L/2) and
-# fig1/summary.csv (panels a and b: columns panel, f_star, lambda_star, settled).
+# fig1/summary.csv (panels a and b: columns panel, f_star, lambda_star, settled),
+# where fig1 is the Figure 1 folder beside data unless named.
 # Log-log axes, as the paper's. Writes out.png and out.pdf.
 
 if (!exists("data")) data = 'data/fig2'
-if (!exists("fig1")) fig1 = 'data/fig1'
+if (!exists("fig1")) fig1 = data.'/../fig1'
 if (!exists("out")) out = 'figures/fig2'
 set encoding utf8
 

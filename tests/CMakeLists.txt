@@ -48,17 +48,10 @@ foreach(src IN LISTS test_sources slow_sources)
   endif()
 endforeach()
 
-# The claim drivers that tests run end to end through their command line.
-target_compile_definitions(test_sweep PRIVATE GRANULAR_FIG2_BINARY="$<TARGET_FILE:fig2>"
-                           GRANULAR_GAMMA_C_BINARY="$<TARGET_FILE:gamma_c>"
-                           GRANULAR_PANEL_F_BINARY="$<TARGET_FILE:panel_f>"
-                           GRANULAR_EPS_FIT_BINARY="$<TARGET_FILE:eps_fit>"
-                           GRANULAR_MU_BINARY="$<TARGET_FILE:mu>"
-                           GRANULAR_SOAK_BINARY="$<TARGET_FILE:soak>"
-                           GRANULAR_REGULARISATION_BINARY="$<TARGET_FILE:regularisation>"
-                           GRANULAR_RESTITUTION_LAW_BINARY="$<TARGET_FILE:restitution_law>"
-                           GRANULAR_ASPECT_RATIO_BINARY="$<TARGET_FILE:aspect_ratio>")
-add_dependencies(test_sweep fig2 gamma_c panel_f eps_fit mu soak regularisation restitution_law aspect_ratio)
+# The claim drivers that tests run end to end through their command line, in
+# the folder that holds them all.
+target_compile_definitions(test_sweep PRIVATE GRANULAR_DRIVER_DIR="$<TARGET_FILE_DIR:fig2>")
+add_dependencies(test_sweep ${GRANULAR_SWEEP_CLAIMS})
 
 # The tests of the granular runner's command line start the executable itself,
 # named here, and need it built first.
@@ -73,7 +66,7 @@ set_tests_properties(citation_version PROPERTIES LABELS "fast;sanitize")
 # make verify recomputes every summary, verdict and the report from the
 # committed data with these drivers; the test checks that it passes the
 # committed tree and fails on a changed verdict and a changed report.
-set(verify_drivers fig1 fig4 cost_error one_ball fig2 eps_fit mu soak regularisation restitution_law aspect_ratio gamma_c panel_f report same_result paper_tex fss)
+set(verify_drivers fig1 fig4 cost_error one_ball ${GRANULAR_SWEEP_CLAIMS} report same_result paper_tex fss)
 add_dependencies(all_tests ${verify_drivers})
 add_test(NAME verify_detects_a_changed_result
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "model/io/csv_table.hpp"
 #include "model/observe/broken_line_fit.hpp"
@@ -24,6 +27,9 @@ using namespace granular;
 using granular::testing::TempFolder;
 
 namespace {
+
+// A claim's driver, in the folder of them all (experiments/CLAIM.cpp).
+std::string driver(const std::string& claim) { return std::string(GRANULAR_DRIVER_DIR) + "/" + claim; }
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream out(path);
@@ -205,7 +211,7 @@ TEST(Sweep, SummaryHoldsTheRecordedRowsAndListsTheOthers) {
 // and a second run finds nothing to do.
 TEST(Sweep, Fig2QuickPresetRunsEndToEndAndSkipsRecordedPoints) {
   TempFolder out;
-  const std::string fig2 = GRANULAR_FIG2_BINARY;
+  const std::string fig2 = driver("fig2");
   const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + fig2 + " run --preset quick --root " +
                           out.str() + " > " + out.str("log") + " 2>&1";
   ASSERT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
@@ -217,15 +223,34 @@ TEST(Sweep, Fig2QuickPresetRunsEndToEndAndSkipsRecordedPoints) {
   EXPECT_NE(granular::testing::read_text(out.str("log")).find("0 of 4 points to run"), std::string::npos);
 }
 
-// The ramp-driven claims' quick presets, end to end: every step runs, each ramp
-// in one task, and the verdict file is written.
-void expect_quick_claim_runs(const std::string& binary, const std::string& claim, std::size_t steps) {
+// Every claim of configs/claims.csv with a sweep of its own (its driver beside
+// fig2's), its quick preset end to end: each point it lists runs, one row per
+// point is recorded, and the verdict table is well formed.
+std::vector<std::string> sweep_claims() {
+  const CsvTable claims = CsvTable::read(std::string(GRANULAR_SOURCE_DIR) + "/configs/claims.csv");
+  std::vector<std::string> names;
+  for (std::size_t r = 0; r < claims.rows(); ++r)
+    if (!claims.cell(r, "sweep").empty()) names.push_back(claims.cell(r, "claim"));
+  return names;
+}
+
+class QuickPreset : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(QuickPreset, RunsEveryListedPointAndWritesItsVerdict) {
+  const std::string claim = GetParam();
   TempFolder out;
-  const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + binary + " run --preset quick --root " +
-                          out.str() + " > " + out.str("log") + " 2>&1";
+  const std::string in_source = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + driver(claim);
+  const std::string list = in_source + " list --preset quick > " + out.str("list") + " 2>&1";
+  ASSERT_EQ(std::system(list.c_str()), 0) << granular::testing::read_text(out.str("list"));
+  std::istringstream listed(granular::testing::read_text(out.str("list")));
+  std::size_t points = 0;
+  for (std::string line; std::getline(listed, line);) points += !line.empty();
+  ASSERT_GE(points, 1u);
+
+  const std::string run = in_source + " run --preset quick --root " + out.str() + " > " + out.str("log") + " 2>&1";
   ASSERT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
   const CsvTable t = CsvTable::read(out.str("quick/" + claim + "/summary.csv"));
-  EXPECT_EQ(t.rows(), steps);
+  EXPECT_EQ(t.rows(), points);
   // A well-formed table, as the report and the paper read it (a statement with
   // an unquoted comma in it once was not).
   const CsvTable verdict = CsvTable::read(out.str("quick/" + claim + "/verdict.csv"));
@@ -233,31 +258,8 @@ void expect_quick_claim_runs(const std::string& binary, const std::string& claim
   EXPECT_TRUE(verdict.has("verdict"));
 }
 
-TEST(Sweep, GammaCQuickPresetRunsItsRampEndToEnd) {
-  expect_quick_claim_runs(GRANULAR_GAMMA_C_BINARY, "gamma_c", 3);
-}
-
-TEST(Sweep, PanelFQuickPresetRunsBothNamedRampsEndToEnd) {
-  expect_quick_claim_runs(GRANULAR_PANEL_F_BINARY, "panel_f", 7);
-}
-
-TEST(Sweep, EpsFitQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_EPS_FIT_BINARY, "eps_fit", 2); }
-
-TEST(Sweep, MuQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_MU_BINARY, "mu", 2); }
-
-TEST(Sweep, SoakQuickPresetRunsEndToEnd) { expect_quick_claim_runs(GRANULAR_SOAK_BINARY, "soak", 4); }
-
-TEST(Sweep, RegularisationQuickPresetRunsEndToEnd) {
-  expect_quick_claim_runs(GRANULAR_REGULARISATION_BINARY, "regularisation", 12);
-}
-
-TEST(Sweep, RestitutionLawQuickPresetRunsEndToEnd) {
-  expect_quick_claim_runs(GRANULAR_RESTITUTION_LAW_BINARY, "restitution_law", 1);
-}
-
-TEST(Sweep, AspectRatioQuickPresetRunsEndToEnd) {
-  expect_quick_claim_runs(GRANULAR_ASPECT_RATIO_BINARY, "aspect_ratio", 1);
-}
+INSTANTIATE_TEST_SUITE_P(EveryRegisteredClaim, QuickPreset, ::testing::ValuesIn(sweep_claims()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 // The epsilon fit's verdict on hand-written rows of the paper preset's points:
 // a 30 % drop agrees, a 10 % drop differs, a flat layer has no wavelength, and
@@ -270,7 +272,7 @@ std::string eps_fit_verdict(const std::vector<std::pair<std::string, std::string
     row << "point,settled,cycles,cap,pattern,lambda,lambda_spread,lambda_star,core_hours\n"
         << "f_star0.205_depth2.71_epsilon" << epsilon << "_seed1," << cells << ",0.1\n";
   }
-  const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + GRANULAR_EPS_FIT_BINARY +
+  const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + driver("eps_fit") +
                           " verdict --root " + out.str() + " > " + out.str("log") + " 2>&1";
   EXPECT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
   return granular::testing::read_text(out.str("eps_fit/verdict.csv"));
