@@ -1,16 +1,19 @@
 // gamma_c: the onset of f/2 patterns, Gamma_c (Bizon et al. 1998, Transitions:
 // "the marginal trajectory ... Gamma_c = (2 pi)^2/16 ~ 2.47, in accord with
 // experiment"; "the transitions from a flat layer to square patterns are
-// hysteretic"), from ramps of Gamma up and back down at three f*
-// (configs/sweeps/gamma_c.toml), beside the one-ball model's marginal Gamma
-// (model/theory/one_ball.hpp), which costs a millisecond.
+// hysteretic"), from ramps of Gamma up and back down at three f* at the phase
+// diagram's depth, N = 5.42, and at one f* at Figure 2's shallow depth, N = 2.71,
+// where Gamma = 3 leaves the layer flat from f* = 0.3 on (data/fig2): the
+// marginal trajectory, and so Gamma_c, does not depend on N. Beside them the
+// one-ball model's marginal Gamma (model/theory/one_ball.hpp), which costs a
+// millisecond (configs/sweeps/gamma_c.toml).
 //
 // A step is patterned when its settled class is stripes, squares or hexagons.
 // Going up, Gamma_c is the midpoint between the last unpatterned step and the
 // first patterned one (uncertainty: half the step); coming down, between the
 // last patterned and the first unpatterned. Statements, with the tolerance
 // fixed before the runs:
-//   onset    |Gamma_c(up) - pi^2/4| <= kOnsetTolerance at every f* ramped
+//   onset    |Gamma_c(up) - pi^2/4| <= kOnsetTolerance at every f* and N ramped
 //   hysteresis  Gamma_c(down) < Gamma_c(up) at some f*
 //
 //   gamma_c run [--jobs J] | point NAME... | list | verdict   (model/run/sweep_cli.hpp)
@@ -60,7 +63,7 @@ int verdict(const Sweep& sweep) {
   const CsvTable t = CsvTable::read(sweep.out_dir + "/summary.csv");
   // The ramps, by their name before "_step", their steps in sweep order.
   std::map<std::string, std::vector<Step>> ramps;
-  std::map<std::string, double> f_star;
+  std::map<std::string, double> f_star, depth;
   std::vector<std::string> order;
   double core_hours = 0.0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
@@ -70,6 +73,7 @@ int verdict(const Sweep& sweep) {
     ramps[ramp].push_back({t.number(r, "gamma"), patterned(t.cell(r, "pattern")), t.cell(r, "settled") == "yes",
                            t.cell(r, "pattern")});
     f_star[ramp] = t.number(r, "f_star");
+    depth[ramp] = t.number(r, "depth");
     core_hours += t.number(r, "core_hours");
   }
 
@@ -82,7 +86,7 @@ int verdict(const Sweep& sweep) {
   std::ostringstream onsets, verdicts;
   onsets << "# onsets of f/2 patterns from the ramps (experiments/gamma_c.cpp); gamma dimensionless; up and down "
             "legs; half_width is half the step; steps_recorded of the ramp's steps\n"
-         << "ramp,f_star,gamma_c_up,up_half_width,gamma_c_down,down_half_width,steps_recorded,steps\n";
+         << "ramp,f_star,depth,gamma_c_up,up_half_width,gamma_c_down,down_half_width,steps_recorded,steps\n";
   verdicts << "# the statements of claim gamma-c and their verdicts; cost in core-hours\n"
            << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
   bool all_agree = true, any_hysteresis = false, decided = !order.empty();
@@ -94,16 +98,18 @@ int verdict(const Sweep& sweep) {
     const std::vector<Step> up(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(top) + 1);
     const std::vector<Step> down(steps.begin() + static_cast<std::ptrdiff_t>(top), steps.end());
     const Onset u = crossing(up, true), d = crossing(down, false);
-    std::printf("ramp %s (f* = %.3f): ", ramp.c_str(), f_star[ramp]);
+    std::printf("ramp %s (f* = %.3f, N = %.2f): ", ramp.c_str(), f_star[ramp], depth[ramp]);
     for (const Step& s : steps) std::printf("%.1f:%s%s ", s.gamma, s.pattern.c_str(), s.settled ? "" : "?");
     std::printf("\n  Gamma_c up %.2f +- %.2f, down %.2f +- %.2f\n", u.at, u.half_width, d.at, d.half_width);
-    onsets << ramp << ',' << f_star[ramp] << ',' << number_or_empty(u.at) << ',' << number_or_empty(u.half_width)
+    onsets << ramp << ',' << f_star[ramp] << ',' << depth[ramp] << ',' << number_or_empty(u.at) << ','
+           << number_or_empty(u.half_width)
            << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width) << ',' << steps.size() << ','
            << steps.size() << '\n';
     if (std::isnan(u.at)) decided = false;
     else all_agree = all_agree && std::abs(u.at - kPaperGammaC) <= kOnsetTolerance;
     if (!std::isnan(u.at) && !std::isnan(d.at) && d.at < u.at) any_hysteresis = true;
-    verdicts << "onset going up at f* = " << f_star[ramp] << ',' << kPaperGammaC << ',' << number_or_empty(u.at) << ','
+    verdicts << "onset going up at f* = " << f_star[ramp] << " and N = " << fixed(depth[ramp], 2) << ','
+             << kPaperGammaC << ',' << number_or_empty(u.at) << ','
              << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ','
              << (std::isnan(u.at) ? "not yet decided"
                                   : std::abs(u.at - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs")
