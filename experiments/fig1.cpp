@@ -326,14 +326,18 @@ int spectrum(const std::string& panel, const Preset& p) {
   return 0;
 }
 
-// The settle rule of this build applied to a panel's recorded history, cycle by
-// cycle, as the run would have applied it, so that a change of the rule can be
+// The classifier and settle rule of this build applied to a panel's recorded
+// history, cycle by cycle, as the run would have applied them, so that a change of the rule can be
 // judged on the committed runs without their checkpoints; and the classes of
 // the last window's even and odd cycles apart (a layer that flies every two
 // cycles, the f/4 waves, passes through the flat state at a fixed phase in
 // every other cycle, so its two parities need not classify alike).
-int settle(const std::string& name, const Preset& p) {
-  const std::vector<CycleState> states = read_cycle_states_csv(p.out_dir + "/panel_" + name + ".states.csv");
+int settle(const std::string& scene_panel, const std::string& name, const Preset& p) {
+  std::vector<CycleState> states = read_cycle_states_csv(p.out_dir + "/panel_" + name + ".states.csv");
+  // Each cycle classified by this build (classify_cycle), not as recorded.
+  const Scene scene = load_scene(join(p.config_dir, "scene_" + scene_panel + ".toml"));
+  const int n = static_cast<int>(std::lround(scene.box));
+  for (CycleState& c : states) c.pattern_class = classify_cycle(c, n, scene.box / n, scene.particles);
   const std::span<const CycleState> all(states);
   std::printf("panel %s: %zu cycles recorded\n", name.c_str(), states.size());
   bool found = false;
@@ -397,7 +401,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(p.out_dir);
     if (*table_cmd) return table(p);
     if (*spectrum_cmd) return spectrum(run_name(panel, seed), p);
-    if (*settle_cmd) return settle(run_name(panel, seed), p);
+    if (*settle_cmd) return settle(panel, run_name(panel, seed), p);
     std::string command = "fig1";
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
     return run_panel(panel, p, command, !*analyse_cmd, run_on_to, seed);

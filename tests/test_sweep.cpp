@@ -4,6 +4,7 @@
 // (recorded points are skipped, a resumed point ends where an uninterrupted one
 // does), and the fit's break on synthetic data whose break is known.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -221,6 +222,24 @@ TEST(Sweep, Fig2QuickPresetRunsEndToEndAndSkipsRecordedPoints) {
   EXPECT_TRUE(std::filesystem::exists(out.str("quick/fig2/curve.csv")));
   ASSERT_EQ(std::system(run.c_str()), 0);
   EXPECT_NE(granular::testing::read_text(out.str("log")).find("0 of 4 points to run"), std::string::npos);
+
+  // rejudge replays the rule on the committed states as the run applied it:
+  // on its own runs it changes nothing, and it names a row that says otherwise.
+  const std::string rejudge = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + fig2 +
+                              " rejudge --preset quick --root " + out.str() + " > " + out.str("rejudge") + " 2>&1";
+  EXPECT_EQ(std::system(rejudge.c_str()), 0) << granular::testing::read_text(out.str("rejudge"));
+  EXPECT_NE(granular::testing::read_text(out.str("rejudge")).find("0 of 4 recorded points would change"),
+            std::string::npos);
+  const std::string row_file = out.str("quick/fig2/points/" + t.cell(0, "point") + ".row.csv");
+  std::string row = granular::testing::read_text(row_file);
+  const std::string recorded = "," + t.cell(0, "pattern") + ",";
+  ASSERT_NE(row.find(recorded), std::string::npos);
+  row.replace(row.find(recorded), recorded.size(), t.cell(0, "pattern") == "hexagons" ? ",stripes," : ",hexagons,");
+  write(row_file, row);
+  const int status = std::system(rejudge.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3) << granular::testing::read_text(out.str("rejudge"));
+  EXPECT_NE(granular::testing::read_text(out.str("rejudge")).find("CHANGES"), std::string::npos);
 }
 
 // Every claim of configs/claims.csv with a sweep of its own (its driver beside

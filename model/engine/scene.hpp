@@ -27,6 +27,12 @@ enum class Container { vibrated_box, periodic_gas };
 
 inline constexpr double packing_fraction = 0.58;  // phi, measured in the experiments
 
+// The layer's depth at rest, H = P (pi/6) D^3 / (L^2 phi), in D (so N = H / D):
+// P spheres of unit diameter in a square box of side L.
+[[nodiscard]] inline double layer_depth(std::int64_t particles, double box) {
+  return static_cast<double>(particles) * (pi / 6.0) / (box * box * packing_fraction);
+}
+
 struct Scene {
   // [layer]
   std::int64_t particles = 60000;  // P
@@ -68,7 +74,7 @@ struct Scene {
   [[nodiscard]] double gravity_acceleration() const { return container == Container::vibrated_box ? gravity : 0.0; }
 
   // H = P (pi/6) D^3 / (L^2 phi) and N = H / D.
-  [[nodiscard]] double depth() const { return particles * (pi / 6.0) / (box * box * packing_fraction); }
+  [[nodiscard]] double depth() const { return layer_depth(particles, box); }
   // f = f* sqrt(g / H).
   [[nodiscard]] double frequency() const { return f_star * std::sqrt(gravity / depth()); }
   [[nodiscard]] PlateDrive drive() const { return PlateDrive::from_gamma_frequency(gamma, frequency()); }

@@ -126,9 +126,13 @@ namespace {
 
 // The part of the rule that needs no ideal: flat, or outside the calibrated range.
 std::optional<Pattern> classify_without_ideal(const PatternObservables& observables, double box_side,
-                                              double flat_contrast_threshold) {
+                                              double flat_contrast_threshold, double layer_depth) {
   if (observables.contrast < flat_contrast_threshold) return Pattern::flat;
-  if (observables.peak_fraction < kMinPeakFraction) return Pattern::flat;  // false for NaN: not measured, or no peak
+  // A rough top, unless the surface departs by so much that the layer is deformed
+  // (false for a NaN peak fraction: not measured, or no peak).
+  if (observables.peak_fraction < kMinPeakFraction &&
+      observables.contrast < kMaxRoughTopContrastFraction * layer_depth)
+    return Pattern::flat;
   if (!observables.wavelength.found || !(box_side > 0.0)) return Pattern::disordered;
   if (!(observables.wavelength.wavelength <= kMaxWavelengthFraction * box_side)) return Pattern::disordered;
   return std::nullopt;
@@ -137,8 +141,9 @@ std::optional<Pattern> classify_without_ideal(const PatternObservables& observab
 }  // namespace
 
 Pattern classify_pattern_at(const PatternObservables& observables, const SymmetryMeasures& ideal, double box_side,
-                            double flat_contrast_threshold) {
-  if (const auto early = classify_without_ideal(observables, box_side, flat_contrast_threshold)) return *early;
+                            double flat_contrast_threshold, double layer_depth) {
+  if (const auto early = classify_without_ideal(observables, box_side, flat_contrast_threshold, layer_depth))
+    return *early;
   const SymmetryMeasures rho = symmetry_ratios(observables.symmetry, ideal);
   if (rho.q2 >= kStripesMinRho2) return Pattern::stripes;
   if (rho.q4 >= kSquaresMinRho4) return Pattern::squares;
@@ -148,11 +153,12 @@ Pattern classify_pattern_at(const PatternObservables& observables, const Symmetr
 }
 
 Pattern classify_pattern_at(const PatternObservables& observables, int cells_per_side, double cell_side,
-                            double flat_contrast_threshold) {
+                            double flat_contrast_threshold, double layer_depth) {
   const double box_side = cells_per_side * cell_side;
-  if (const auto early = classify_without_ideal(observables, box_side, flat_contrast_threshold)) return *early;
+  if (const auto early = classify_without_ideal(observables, box_side, flat_contrast_threshold, layer_depth))
+    return *early;
   return classify_pattern_at(observables, ideal_symmetry(observables.wavelength.wavelength, cells_per_side, cell_side),
-                             box_side, flat_contrast_threshold);
+                             box_side, flat_contrast_threshold, layer_depth);
 }
 
 double field_correlation(const HeightField& a, const HeightField& b) {

@@ -43,7 +43,8 @@
 // Rule, with lambda the MEASURED wavelength (observables.wavelength), L = n a,
 // ideal = ideal_symmetry(lambda, n, a) and rho_m = Q_m / ideal_m:
 //   contrast < flat_contrast_threshold                          -> flat (as classify_pattern)
-//   peak_fraction < kMinPeakFraction (skipped if not measured)  -> flat (no wavelength)
+//   peak_fraction < kMinPeakFraction (skipped if not measured)
+//     and contrast < kMaxRoughTopContrastFraction H             -> flat (no wavelength)
 //   no wavelength found, or lambda > kMaxWavelengthFraction L   -> disordered (not calibrated)
 //   rho2 >= kStripesMinRho2                                     -> stripes
 //   rho4 >= kSquaresMinRho4                                     -> squares
@@ -185,6 +186,19 @@
 //     the paper preset can.
 //   Like the symmetry thresholds, fixed on synthetic fields, not on a run.
 //
+// Rough, not deformed: kMaxRoughTopContrastFraction = 0.5 of the layer's depth
+// H (layer_depth, scene.hpp). A rough top is a flat layer's: its surface
+// departs from the mean by a fraction of a sphere to a sphere, whatever the
+// layer's depth. A surface whose departures are half the layer's depth across
+// the box has moved half the layer's mass sideways (a column's height is its
+// mass): that is a deformed layer, a pattern, however its power is spread.
+// This is where the peak-fraction test does not reach: a strongly nonlinear
+// pattern (a network of sharp ridges around wide cells, Figure 2's shallow
+// layer at low f*) puts much of its power into harmonics outside the annulus
+// and can fall below 0.7. The bound is a statement about mass, not fitted to
+// fields; with H unknown (the default) the clause applies at any contrast, as
+// before it. At the paper's depths it is 1.35 D (N = 2.71) and 2.7 D (N = 5.42).
+//
 // temporal_correlations(fields at the same drive phase on cycles k, k+1, ...):
 //   C(a, b) = Pearson correlation over cells of a.heights and b.heights (0 if
 //   either field has zero variance), C_j = mean of C(field_i, field_{i+j}) over
@@ -242,6 +256,7 @@ inline constexpr double kMaxWavelengthFraction = 0.4;          // lambda / L, ev
 inline constexpr double kMaxHexagonWavelengthFraction = 0.32;  // lambda / L, hexagons
 inline constexpr int kIdealOrientationCount = 3;
 inline constexpr double kMinPeakFraction = 0.7;  // below: no wavelength, a rough surface (flat)
+inline constexpr double kMaxRoughTopContrastFraction = 0.5;  // of H: above it, a deformed layer, not a rough top
 
 inline constexpr double kStrongCorrelation = 0.5;
 inline constexpr double kWeakCorrelation = 0.2;
@@ -288,11 +303,15 @@ SymmetryMeasures symmetry_ratios(const SymmetryMeasures& measured, const Symmetr
 // The wavelength-aware rule (header comment). The first form computes
 // ideal_symmetry(observables.wavelength.wavelength, n, a) itself, unless the
 // field is flat or its wavelength is beyond kMaxWavelengthFraction L (L = n a);
-// the second takes that ideal precomputed, with L = box_side.
+// the second takes that ideal precomputed, with L = box_side. layer_depth is
+// H in D (layer_depth, scene.hpp); infinite: not known.
+inline constexpr double kUnknownLayerDepth = std::numeric_limits<double>::infinity();
 Pattern classify_pattern_at(const PatternObservables& observables, int cells_per_side, double cell_side,
-                            double flat_contrast_threshold = kFlatContrastThresholdD);
+                            double flat_contrast_threshold = kFlatContrastThresholdD,
+                            double layer_depth = kUnknownLayerDepth);
 Pattern classify_pattern_at(const PatternObservables& observables, const SymmetryMeasures& ideal, double box_side,
-                            double flat_contrast_threshold = kFlatContrastThresholdD);
+                            double flat_contrast_threshold = kFlatContrastThresholdD,
+                            double layer_depth = kUnknownLayerDepth);
 
 // Throws std::invalid_argument if the fields differ in size.
 double field_correlation(const HeightField& a, const HeightField& b);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "model/engine/scene.hpp"
 #include "model/observe/layer_flight.hpp"
 
 namespace granular {
@@ -68,6 +69,11 @@ Response response_from_landings(std::span<const double> landings, double begin, 
   return Response::unknown;
 }
 
+Pattern classify_cycle(const CycleState& state, int cells_per_side, double cell_side, std::int64_t particles) {
+  return classify_pattern_at(state.pattern, cells_per_side, cell_side, kFlatContrastThresholdD,
+                             layer_depth(particles, cells_per_side * cell_side));
+}
+
 std::vector<CycleState> cycle_states(const LayerRecord& record, std::int64_t particles) {
   const std::int64_t S = record.samples_per_cycle();
   std::vector<CycleState> states;
@@ -106,7 +112,7 @@ std::vector<CycleState> cycle_states(const LayerRecord& record, std::int64_t par
       }
     }
     if (!any) continue;
-    c.pattern_class = classify_pattern_at(c.pattern, record.cells_per_side(), record.cell_side());
+    c.pattern_class = classify_cycle(c, record.cells_per_side(), record.cell_side(), particles);
     states.push_back(c);
   }
   return states;

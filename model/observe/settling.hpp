@@ -67,8 +67,15 @@ struct CycleState {
 // begin < t <= end (rule 4 above). Throws std::invalid_argument unless they are in order.
 Response response_from_landings(std::span<const double> landings, double begin, double end);
 
-// The complete cycles of a record (cycles whose every sample is in it).
+// The complete cycles of a record (cycles whose every sample is in it), each
+// classified by classify_cycle.
 std::vector<CycleState> cycle_states(const LayerRecord& record, std::int64_t particles);
+
+// A cycle's class: classify_pattern_at of its observables in a box of n x n
+// cells of side a, above a layer of `particles` spheres (its depth at rest,
+// layer_depth in scene.hpp, tells a rough top from a deformed layer). Also
+// what judges committed cycle states again under a changed rule.
+Pattern classify_cycle(const CycleState& state, int cells_per_side, double cell_side, std::int64_t particles);
 
 struct SettleCriterion {
   std::int64_t window = 20;

@@ -7,11 +7,16 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <span>
+#include <string>
 #include <thread>
 
 #include "model/io/csv_table.hpp"
+#include "model/observe/settling.hpp"
+#include "model/run/point.hpp"
 
 extern char** environ;
 
@@ -73,6 +78,47 @@ std::string status_of(const Sweep& sweep, const SweepPoint& pt) {
   return "not run";
 }
 
+// This build's classifier and settle rule on a recorded point's committed
+// cycle states (its checkpoint is not needed): each cycle classified anew at
+// the point's box and depth, then the rule applied at every check of the run
+// (each chunk of cycles, point.hpp). One line per recorded point; whether its row would change.
+// Returns how many would: those must be run again, not edited, because a row
+// holds what only the run's fields give (the wave period, the spreads).
+int rejudge(const Sweep& sweep) {
+  int changed = 0, recorded = 0;
+  for (const SweepPoint& pt : sweep.points) {
+    if (!point_recorded(sweep, pt)) continue;
+    ++recorded;
+    const PointPaths paths = point_paths(sweep, pt);
+    const CsvTable row = CsvTable::read(paths.row);
+    std::vector<CycleState> states = read_cycle_states_csv(paths.states);
+    const int n = static_cast<int>(std::lround(pt.scene.box));  // the height field's cells (height_field.hpp)
+    for (CycleState& c : states) c.pattern_class = classify_cycle(c, n, pt.scene.box / n, pt.scene.particles);
+    // The rule is applied where the run applies it: every chunk, and at the cap.
+    const std::span<const CycleState> all(states);
+    const auto chunk = static_cast<std::size_t>(PointPlan{}.chunk_cycles);
+    std::size_t stop = states.size();
+    for (std::size_t k = chunk; k <= states.size(); k += chunk)
+      if (assess_settling(all.first(k), sweep.settle).settled) {
+        stop = k;
+        break;
+      }
+    const SettleVerdict now = assess_settling(all.first(stop), sweep.settle);
+    const std::string then = row.cell(0, "pattern") + " after " + row.cell(0, "cycles") + " cycles, " +
+                             (row.cell(0, "settled") == "yes" ? "settled" : "at its cap");
+    const std::string after = std::string(to_string(now.last.pattern_class)) + " after " + std::to_string(stop) +
+                              " cycles, " + (now.settled ? "settled" : "not settled");
+    const bool same = std::to_string(stop) == row.cell(0, "cycles") && now.settled == (row.cell(0, "settled") == "yes") &&
+                      std::string(to_string(now.last.pattern_class)) == row.cell(0, "pattern");
+    changed += !same;
+    std::printf("%-48s %s%s\n", pt.name.c_str(), same ? "unchanged: " : "CHANGES: ",
+                same ? then.c_str() : (then + " -> " + after).c_str());
+  }
+  std::printf("%s: %d of %d recorded points would change under this build's rule\n", sweep.claim.c_str(), changed,
+              recorded);
+  return changed;
+}
+
 }  // namespace
 
 int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
@@ -103,6 +149,10 @@ int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
   analyse_cmd->add_option("point", one, "a name or an index")->required();
   auto* verdict_cmd = app.add_subcommand("verdict", "the summary and the verdict from the recorded points");
   common(verdict_cmd);
+  auto* rejudge_cmd = app.add_subcommand(
+      "rejudge", "this build's class and settle rule on each recorded point's committed cycle states: which rows "
+                 "it would change (exit status 3 if any)");
+  common(rejudge_cmd);
   CLI11_PARSE(app, argc, argv);
   std::string command = claim.name;
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
@@ -127,6 +177,7 @@ int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
       if (!task.empty()) std::printf("%s\n", task.c_str());
       return 0;
     }
+    if (*rejudge_cmd) return rejudge(sweep) > 0 ? 3 : 0;
     if (*analyse_cmd) return run_sweep_point(sweep, find_point(sweep, one), false, command);
     if (*point_cmd) {
       for (const std::string& n : names)

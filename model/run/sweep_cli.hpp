@@ -11,6 +11,9 @@
 //                                                 batch task start; a ramp is one task)
 //   CLAIM analyse POINT ...                       a point's outputs from its checkpoint
 //   CLAIM verdict [--preset P] [--root R]        summary.csv and the verdict, from what is recorded
+//   CLAIM rejudge [--preset P] [--root R]        this build's classifier and settle rule on each recorded
+//                                                 point's committed states: which rows it would change
+//                                                 (exit status 3 if any; those points must run again)
 //
 // POINT is a name from `list` or its index. --root (default data) holds the
 // outputs: ROOT/CLAIM for the paper preset, ROOT/quick/CLAIM for quick. A
