@@ -11,13 +11,15 @@
 // A step is patterned when its settled class is stripes, squares or hexagons.
 // Going up, Gamma_c is the midpoint between the last unpatterned step and the
 // first patterned one (uncertainty: half the step); coming down, between the
-// last patterned and the first unpatterned. Statements, with the tolerance
+// last patterned and the first unpatterned; a ramp run to its end without a
+// crossing going up bounds it beyond its steps. Statements, with the tolerance
 // fixed before the runs:
 //   onset    |Gamma_c(up) - pi^2/4| <= kOnsetTolerance at every f* and N ramped
 //   hysteresis  Gamma_c(down) < Gamma_c(up) at some f*
 //
 //   gamma_c run [--jobs J] | point NAME... | list | verdict   (model/run/sweep_cli.hpp)
 // Writes data/gamma_c/summary.csv (one row per step), onsets.csv and verdict.csv.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,9 +68,12 @@ int verdict(const Sweep& sweep) {
   std::map<std::string, double> f_star, depth;
   std::vector<std::string> order;
   double core_hours = 0.0;
+  const auto ramp_of = [](const std::string& point) { return point.substr(0, point.find("_step")); };
+  std::map<std::string, std::size_t> planned;  // the steps of each ramp in the sweep
+  for (const SweepPoint& pt : sweep.points) ++planned[ramp_of(pt.name)];
   for (std::size_t r = 0; r < t.rows(); ++r) {
     const std::string name = t.cell(r, "point");
-    const std::string ramp = name.substr(0, name.find("_step"));
+    const std::string ramp = ramp_of(name);
     if (!ramps.contains(ramp)) order.push_back(ramp);
     ramps[ramp].push_back({t.number(r, "gamma"), patterned(t.cell(r, "pattern")), t.cell(r, "settled") == "yes",
                            t.cell(r, "pattern")});
@@ -89,7 +94,7 @@ int verdict(const Sweep& sweep) {
          << "ramp,f_star,depth,gamma_c_up,up_half_width,gamma_c_down,down_half_width,steps_recorded,steps\n";
   verdicts << "# the statements of claim gamma-c and their verdicts; cost in core-hours\n"
            << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
-  bool all_agree = true, any_hysteresis = false, decided = !order.empty();
+  bool all_agree = true, any_hysteresis = false, crossed_both = false, decided = !order.empty();
   for (const std::string& ramp : order) {
     const std::vector<Step>& steps = ramps[ramp];
     std::size_t top = 0;
@@ -104,25 +109,43 @@ int verdict(const Sweep& sweep) {
     onsets << ramp << ',' << f_star[ramp] << ',' << depth[ramp] << ',' << number_or_empty(u.at) << ','
            << number_or_empty(u.half_width)
            << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width) << ',' << steps.size() << ','
-           << steps.size() << '\n';
-    if (std::isnan(u.at)) decided = false;
-    else all_agree = all_agree && std::abs(u.at - kPaperGammaC) <= kOnsetTolerance;
-    if (!std::isnan(u.at) && !std::isnan(d.at) && d.at < u.at) any_hysteresis = true;
+           << planned[ramp] << '\n';
+    // A ramp run to its end without a crossing going up bounds the onset beyond
+    // its steps: above the top if no step was patterned, below the first if all were.
+    const bool complete = steps.size() == planned[ramp];
+    std::string ours = number_or_empty(u.at), judged = "not yet decided";
+    if (!std::isnan(u.at)) {
+      judged = std::abs(u.at - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs";
+    } else if (complete && std::none_of(up.begin(), up.end(), [](const Step& s) { return s.patterned; })) {
+      ours = "above " + fixed(up.back().gamma, 1);
+      if (up.back().gamma > kPaperGammaC + kOnsetTolerance) judged = "differs";
+    } else if (complete && std::all_of(up.begin(), up.end(), [](const Step& s) { return s.patterned; })) {
+      ours = "below " + fixed(up.front().gamma, 1);
+      if (up.front().gamma < kPaperGammaC - kOnsetTolerance) judged = "differs";
+    }
+    if (judged == "not yet decided") decided = false;
+    else all_agree = all_agree && judged == "agrees";
+    if (!std::isnan(u.at) && !std::isnan(d.at)) {
+      crossed_both = true;
+      any_hysteresis = any_hysteresis || d.at < u.at;
+    }
     verdicts << "onset going up at f* = " << f_star[ramp] << " and N = " << fixed(depth[ramp], 2) << ','
-             << kPaperGammaC << ',' << number_or_empty(u.at) << ','
-             << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ','
-             << (std::isnan(u.at) ? "not yet decided"
-                                  : std::abs(u.at - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs")
-             << ',' << core_hours << '\n';
+             << kPaperGammaC << ',' << ours << ',' << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ','
+             << judged << ',' << core_hours << '\n';
   }
   const std::string onset = decided ? (all_agree ? "agrees" : "differs") : "not yet decided";
   std::printf("onset: %s (tolerance %.2f about %.3f); hysteresis: %s\n", onset.c_str(), kOnsetTolerance,
               kPaperGammaC, any_hysteresis ? "seen" : "not seen");
+  // Its cost, a millisecond that differs from run to run, is in the one-ball
+  // table (data/one_ball/summary.csv, wall_ms), not here: this file must follow
+  // from the data alone (make verify).
   verdicts << "one-ball model's marginal Gamma," << kPaperGammaC << ',' << model.root.gamma << ",," << kOnsetTolerance
-           << ',' << (std::abs(model.root.gamma - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs") << ','
-           << model_ms / 3.6e6 << '\n';
+           << ',' << (std::abs(model.root.gamma - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs") << ",\n";
   verdicts << "onset hysteretic,yes," << (any_hysteresis ? "yes" : "no") << ",,,"
-           << (decided ? (any_hysteresis ? "agrees" : "differs") : "not yet decided") << ',' << core_hours << '\n';
+           << (any_hysteresis                 ? "agrees"
+               : decided && crossed_both ? "differs"
+                                         : "not yet decided")  // needs a ramp that crossed both ways
+           << ',' << core_hours << '\n';
   write_text_atomically(sweep.out_dir + "/onsets.csv", onsets.str());
   write_text_atomically(sweep.out_dir + "/verdict.csv", verdicts.str());
   return 0;

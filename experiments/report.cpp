@@ -233,7 +233,7 @@ std::string sweep_points(const std::string& sweep_file) {
     for (std::size_t k = 0; k < values[key].size(); ++k) text << (k ? ", " : "") << values[key][k];
     text << "; ";
   }
-  // A ramp: the steps of the first one, in order, by the key that changes.
+  // Each ramp: what it holds fixed, and the steps of the key it changes, in order.
   for (const SweepPoint& pt : s.points) {
     if (!pt.continues_from.empty()) continue;
     std::vector<const SweepPoint*> chain{&pt};
@@ -243,22 +243,32 @@ std::string sweep_points(const std::string& sweep_file) {
         if (next.continues_from == chain.back()->name) chain.push_back(&next), more = true;
     }
     if (chain.size() < 2) continue;
-    for (std::size_t i = 0; i < chain[0]->values.size(); ++i)
-      if (chain[0]->values[i].second != chain[1]->values[i].second) {
-        text << "each ramp steps `" << chain[0]->values[i].first << "` through";
-        for (const SweepPoint* step : chain) text << " " << step->values[i].second;
-        text << ", each step from the final state of the one before; ";
+    std::string held, ramped;
+    for (std::size_t i = 0; i < chain[0]->values.size(); ++i) {
+      const auto& [key, value] = chain[0]->values[i];
+      if (value != chain[1]->values[i].second) {
+        ramped = "`" + key + "` through";
+        for (const SweepPoint* step : chain) ramped += " " + step->values[i].second;
+      } else if (key != "initial.seed") {
+        held += (held.empty() ? "" : ", ") + ("`" + key + "` " + value);
       }
-    break;
+    }
+    text << "a ramp " << (held.empty() ? "" : "at " + held + " ") << "steps " << ramped << "; ";
   }
+  if (std::any_of(s.points.begin(), s.points.end(), [](const SweepPoint& p) { return !p.continues_from.empty(); }))
+    text << "each step begins from the final state of the one before; ";
   const Scene& base = s.points.front().scene;
   const auto fixed_by_base = [&](const std::string& key) { return !values.count(key); };
-  text << "the base scene sets";
-  if (fixed_by_base("drive.gamma")) text << " Γ = " << number_or_empty(base.gamma) << ",";
-  if (fixed_by_base("drive.f_star")) text << " f* = " << number_or_empty(base.f_star) << ",";
-  if (fixed_by_base("layer.depth") && fixed_by_base("layer.particles")) text << " N = " << fixed(base.depth(), 2) << ",";
-  if (fixed_by_base("layer.box")) text << " L = " << number_or_empty(base.box) << " D,";
-  text << " and a cap of " << base.cycles << " cycles.";
+  std::vector<std::string> sets;
+  if (fixed_by_base("drive.gamma")) sets.push_back("Γ = " + number_or_empty(base.gamma));
+  if (fixed_by_base("drive.f_star")) sets.push_back("f* = " + number_or_empty(base.f_star));
+  if (fixed_by_base("layer.depth") && fixed_by_base("layer.particles")) sets.push_back("N = " + fixed(base.depth(), 2));
+  if (fixed_by_base("layer.box")) sets.push_back("L = " + number_or_empty(base.box) + " D");
+  sets.push_back("a cap of " + std::to_string(base.cycles) + " cycles");
+  text << "the base scene sets ";
+  for (std::size_t k = 0; k < sets.size(); ++k)
+    text << (k == 0 ? "" : k + 1 == sets.size() ? " and " : ", ") << sets[k];
+  text << ".";
   return text.str();
 }
 

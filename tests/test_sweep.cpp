@@ -313,6 +313,35 @@ TEST(Sweep, EpsFitVerdictDecidesTheDropFromTheRecordedWavelengths) {
                 .find("not yet decided"), std::string::npos);
 }
 
+// The onset's verdict on hand-written rows of the quick preset's ramp (Gamma
+// 2.2, 3.0, 2.2 at f* = 0.44): a crossing between 2.2 and 3.0 is an onset at
+// 2.6, within 0.3 of pi^2/4; a ramp run to its end with no pattern bounds the
+// onset above its top, 3.0, beyond the tolerance; an unfinished one decides nothing.
+std::string gamma_c_verdict(const std::vector<std::string>& patterns) {
+  TempFolder out;
+  const std::filesystem::path points = out.path() / "quick" / "gamma_c" / "points";
+  std::filesystem::create_directories(points);
+  const std::vector<std::string> steps = {"step00_gamma2.2", "step01_gamma3", "step02_gamma2.2"};
+  const std::vector<std::string> gammas = {"2.2", "3", "2.2"};
+  for (std::size_t k = 0; k < patterns.size(); ++k) {
+    std::ofstream row(points / ("f_star0.44_seed1_" + steps[k] + ".row.csv"));
+    row << "point,gamma,f_star,depth,cycles,cap,settled,pattern,core_hours\n"
+        << "f_star0.44_seed1_" << steps[k] << ',' << gammas[k] << ",0.44,5.42,60,4,yes," << patterns[k] << ",0.1\n";
+  }
+  const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + driver("gamma_c") +
+                          " verdict --preset quick --root " + out.str() + " > " + out.str("log") + " 2>&1";
+  EXPECT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
+  const std::string verdict = granular::testing::read_text(out.str("quick/gamma_c/verdict.csv"));
+  const auto at = verdict.find("onset going up");
+  return at == std::string::npos ? verdict : verdict.substr(at, verdict.find('\n', at) - at);
+}
+
+TEST(Sweep, GammaCVerdictBoundsTheOnsetOfARampWithoutACrossing) {
+  EXPECT_NE(gamma_c_verdict({"flat", "squares", "flat"}).find(",2.6,0.4,0.3,agrees,"), std::string::npos);
+  EXPECT_NE(gamma_c_verdict({"flat", "flat", "flat"}).find(",above 3.0,,0.3,differs,"), std::string::npos);
+  EXPECT_NE(gamma_c_verdict({"flat", "flat"}).find(",not yet decided,"), std::string::npos);
+}
+
 TEST(BrokenLineFit, FindsAKnownBreakInExactData) {
   // log lambda* against log f*: slope -0.4 below f* = 0.5 and -1.1 above.
   std::vector<double> x, y, s;
