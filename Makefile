@@ -54,6 +54,7 @@ paper: drivers
 figures:
 	gnuplot -e "data='data/fig1'; out='figures/fig1'" figures/fig1.gp
 	gnuplot -e "data='data/fig2'; out='figures/fig2'" figures/fig2.gp
+	gnuplot -e "data='data/phase_diagram'; out='figures/fig3'" figures/fig3.gp
 	gnuplot -e "data='data/fig4'; out='figures/fig4'" figures/fig4.gp
 
 # The long validations, opt-in.

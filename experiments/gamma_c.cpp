@@ -8,27 +8,24 @@
 // one-ball model's marginal Gamma (model/theory/one_ball.hpp), which costs a
 // millisecond (configs/sweeps/gamma_c.toml).
 //
-// A step is patterned when its settled class is stripes, squares or hexagons.
-// Going up, Gamma_c is the midpoint between the last unpatterned step and the
-// first patterned one (uncertainty: half the step); coming down, between the
-// last patterned and the first unpatterned; a ramp run to its end without a
-// crossing going up bounds it beyond its steps. Statements, with the tolerance
-// fixed before the runs:
+// A step is patterned when its class is stripes, squares or hexagons; the
+// onsets going up and coming down are those of model/run/ramps.hpp (a crossing,
+// or on a ramp run to its end without one, a bound beyond its steps).
+// Statements, with the tolerance fixed before the runs:
 //   onset    |Gamma_c(up) - pi^2/4| <= kOnsetTolerance at every f* and N ramped
 //   hysteresis  Gamma_c(down) < Gamma_c(up) at some f*
 //
 //   gamma_c run [--jobs J] | point NAME... | list | verdict   (model/run/sweep_cli.hpp)
 // Writes data/gamma_c/summary.csv (one row per step), onsets.csv and verdict.csv.
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <numbers>
 #include <sstream>
 
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/run/ramps.hpp"
 #include "model/run/sweep_cli.hpp"
 #include "model/theory/one_ball.hpp"
 
@@ -39,48 +36,11 @@ namespace {
 constexpr double kPaperGammaC = std::numbers::pi * std::numbers::pi / 4.0;
 constexpr double kOnsetTolerance = 0.3;  // a step and a half of the ramps' 0.2
 
-bool patterned(const std::string& pattern) {
-  return pattern == "stripes" || pattern == "squares" || pattern == "hexagons";
-}
-
-struct Step {
-  double gamma = 0.0;
-  bool patterned = false, settled = false;
-  std::string pattern;
-};
-
-struct Onset {
-  double at = NAN, half_width = NAN;  // NAN: not crossed
-};
-
-// The crossing in one leg: from `from` (unpatterned going up, patterned coming down) to the other.
-Onset crossing(const std::vector<Step>& leg, bool to_patterned) {
-  for (std::size_t k = 1; k < leg.size(); ++k)
-    if (leg[k].patterned == to_patterned && leg[k - 1].patterned != to_patterned)
-      return {0.5 * (leg[k].gamma + leg[k - 1].gamma), 0.5 * std::abs(leg[k].gamma - leg[k - 1].gamma)};
-  return {};
-}
-
 int verdict(const Sweep& sweep) {
-  const CsvTable t = CsvTable::read(sweep.out_dir + "/summary.csv");
-  // The ramps, by their name before "_step", their steps in sweep order.
-  std::map<std::string, std::vector<Step>> ramps;
-  std::map<std::string, double> f_star, depth;
-  std::vector<std::string> order;
+  const std::vector<Ramp> ramps = read_ramps(sweep, CsvTable::read(sweep.out_dir + "/summary.csv"));
   double core_hours = 0.0;
-  const auto ramp_of = [](const std::string& point) { return point.substr(0, point.find("_step")); };
-  std::map<std::string, std::size_t> planned;  // the steps of each ramp in the sweep
-  for (const SweepPoint& pt : sweep.points) ++planned[ramp_of(pt.name)];
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    const std::string name = t.cell(r, "point");
-    const std::string ramp = ramp_of(name);
-    if (!ramps.contains(ramp)) order.push_back(ramp);
-    ramps[ramp].push_back({t.number(r, "gamma"), patterned(t.cell(r, "pattern")), t.cell(r, "settled") == "yes",
-                           t.cell(r, "pattern")});
-    f_star[ramp] = t.number(r, "f_star");
-    depth[ramp] = t.number(r, "depth");
-    core_hours += t.number(r, "core_hours");
-  }
+  for (const Ramp& ramp : ramps) core_hours += ramp.core_hours;
+  const StepTest has_pattern = [](const RampStep& s) { return patterned(s.pattern); };
 
   const auto start = std::chrono::steady_clock::now();
   const theory::MarginalTrajectory model = theory::marginal_gamma_c();
@@ -94,42 +54,32 @@ int verdict(const Sweep& sweep) {
          << "ramp,f_star,depth,gamma_c_up,up_half_width,gamma_c_down,down_half_width,steps_recorded,steps\n";
   verdicts << "# the statements of claim gamma-c and their verdicts; cost in core-hours\n"
            << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
-  bool all_agree = true, any_hysteresis = false, crossed_both = false, decided = !order.empty();
-  for (const std::string& ramp : order) {
-    const std::vector<Step>& steps = ramps[ramp];
-    std::size_t top = 0;
-    for (std::size_t k = 0; k < steps.size(); ++k)
-      if (steps[k].gamma > steps[top].gamma) top = k;
-    const std::vector<Step> up(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(top) + 1);
-    const std::vector<Step> down(steps.begin() + static_cast<std::ptrdiff_t>(top), steps.end());
-    const Onset u = crossing(up, true), d = crossing(down, false);
-    std::printf("ramp %s (f* = %.3f, N = %.2f): ", ramp.c_str(), f_star[ramp], depth[ramp]);
-    for (const Step& s : steps) std::printf("%.1f:%s%s ", s.gamma, s.pattern.c_str(), s.settled ? "" : "?");
+  bool all_agree = true, any_hysteresis = false, crossed_both = false, decided = !ramps.empty();
+  for (const Ramp& ramp : ramps) {
+    const Onset u = onset_going_up(ramp, has_pattern), d = onset_coming_down(ramp, has_pattern);
+    std::printf("ramp %s (f* = %.3f, N = %.2f): ", ramp.name.c_str(), ramp.f_star, ramp.depth);
+    for (const RampStep& s : ramp.steps) std::printf("%.1f:%s%s ", s.gamma, s.pattern.c_str(), s.settled ? "" : "?");
     std::printf("\n  Gamma_c up %.2f +- %.2f, down %.2f +- %.2f\n", u.at, u.half_width, d.at, d.half_width);
-    onsets << ramp << ',' << f_star[ramp] << ',' << depth[ramp] << ',' << number_or_empty(u.at) << ','
-           << number_or_empty(u.half_width)
-           << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width) << ',' << steps.size() << ','
-           << planned[ramp] << '\n';
-    // A ramp run to its end without a crossing going up bounds the onset beyond
-    // its steps: above the top if no step was patterned, below the first if all were.
-    const bool complete = steps.size() == planned[ramp];
+    onsets << ramp.name << ',' << ramp.f_star << ',' << ramp.depth << ',' << number_or_empty(u.at) << ','
+           << number_or_empty(u.half_width) << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width)
+           << ',' << ramp.steps.size() << ',' << ramp.planned << '\n';
     std::string ours = number_or_empty(u.at), judged = "not yet decided";
-    if (!std::isnan(u.at)) {
+    if (u.found()) {
       judged = std::abs(u.at - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs";
-    } else if (complete && std::none_of(up.begin(), up.end(), [](const Step& s) { return s.patterned; })) {
-      ours = "above " + fixed(up.back().gamma, 1);
-      if (up.back().gamma > kPaperGammaC + kOnsetTolerance) judged = "differs";
-    } else if (complete && std::all_of(up.begin(), up.end(), [](const Step& s) { return s.patterned; })) {
-      ours = "below " + fixed(up.front().gamma, 1);
-      if (up.front().gamma < kPaperGammaC - kOnsetTolerance) judged = "differs";
+    } else if (!std::isnan(u.above)) {
+      ours = "above " + fixed(u.above, 1);
+      if (u.above > kPaperGammaC + kOnsetTolerance) judged = "differs";
+    } else if (!std::isnan(u.below)) {
+      ours = "below " + fixed(u.below, 1);
+      if (u.below < kPaperGammaC - kOnsetTolerance) judged = "differs";
     }
     if (judged == "not yet decided") decided = false;
     else all_agree = all_agree && judged == "agrees";
-    if (!std::isnan(u.at) && !std::isnan(d.at)) {
+    if (u.found() && d.found()) {
       crossed_both = true;
       any_hysteresis = any_hysteresis || d.at < u.at;
     }
-    verdicts << "onset going up at f* = " << f_star[ramp] << " and N = " << fixed(depth[ramp], 2) << ','
+    verdicts << "onset going up at f* = " << ramp.f_star << " and N = " << fixed(ramp.depth, 2) << ','
              << kPaperGammaC << ',' << ours << ',' << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ','
              << judged << ',' << core_hours << '\n';
   }

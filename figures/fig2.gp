@@ -11,7 +11,7 @@
 # Log-log axes, as the paper's. Writes out.png and out.pdf.
 
 if (!exists("data")) data = 'data/fig2'
-if (!exists("fig1")) fig1 = data.'/../fig1'
+if (!exists("fig1")) fig1 = system("dirname '".data."'").'/fig1'
 if (!exists("out")) out = 'figures/fig2'
 set encoding utf8
 

@@ -13,10 +13,12 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "model/io/csv_table.hpp"
 #include "model/observe/broken_line_fit.hpp"
+#include "model/run/ramps.hpp"
 #include "model/run/sweep.hpp"
 #include "model/run/sweep_cli.hpp"
 #include "model/run/continuation.hpp"
@@ -325,8 +327,8 @@ std::string gamma_c_verdict(const std::vector<std::string>& patterns) {
   const std::vector<std::string> gammas = {"2.2", "3", "2.2"};
   for (std::size_t k = 0; k < patterns.size(); ++k) {
     std::ofstream row(points / ("f_star0.44_seed1_" + steps[k] + ".row.csv"));
-    row << "point,gamma,f_star,depth,cycles,cap,settled,pattern,core_hours\n"
-        << "f_star0.44_seed1_" << steps[k] << ',' << gammas[k] << ",0.44,5.42,60,4,yes," << patterns[k] << ",0.1\n";
+    row << "point,gamma,f_star,depth,cycles,cap,settled,pattern,period,core_hours\n"
+        << "f_star0.44_seed1_" << steps[k] << ',' << gammas[k] << ",0.44,5.42,60,4,yes," << patterns[k] << ",f/2,0.1\n";
   }
   const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + driver("gamma_c") +
                           " verdict --preset quick --root " + out.str() + " > " + out.str("log") + " 2>&1";
@@ -340,6 +342,32 @@ TEST(Sweep, GammaCVerdictBoundsTheOnsetOfARampWithoutACrossing) {
   EXPECT_NE(gamma_c_verdict({"flat", "squares", "flat"}).find(",2.6,0.4,0.3,agrees,"), std::string::npos);
   EXPECT_NE(gamma_c_verdict({"flat", "flat", "flat"}).find(",above 3.0,,0.3,differs,"), std::string::npos);
   EXPECT_NE(gamma_c_verdict({"flat", "flat"}).find(",not yet decided,"), std::string::npos);
+}
+
+// model/run/ramps.hpp on a hand-made ramp: its legs split at its highest
+// Gamma, onsets are midpoints of the crossing steps, and a complete ramp with
+// no crossing bounds its onset beyond its steps.
+TEST(Ramps, OnsetsAreCrossingMidpointsOrBoundsOfACompleteRamp) {
+  Ramp ramp;
+  ramp.planned = 5;
+  for (const auto& [gamma, pattern, period] : std::vector<std::tuple<double, std::string, std::string>>{
+           {2.0, "flat", "f/2"}, {2.5, "squares", "f/2"}, {3.0, "squares", "f/2"}, {2.5, "squares", "f/2"},
+           {2.0, "flat", "f/2"}})
+    ramp.steps.push_back({gamma, pattern, period, true});
+  EXPECT_EQ(ramp.up().size(), 3u);
+  EXPECT_EQ(ramp.down().size(), 3u);
+  const StepTest f2 = [](const RampStep& s) { return patterned(s.pattern) && s.period == "f/2"; };
+  const Onset up = onset_going_up(ramp, f2), down = onset_coming_down(ramp, f2);
+  EXPECT_DOUBLE_EQ(up.at, 2.25);
+  EXPECT_DOUBLE_EQ(up.half_width, 0.25);
+  EXPECT_DOUBLE_EQ(down.at, 2.25);
+  const StepTest f4 = [](const RampStep& s) { return patterned(s.pattern) && s.period == "f/4"; };
+  EXPECT_DOUBLE_EQ(onset_going_up(ramp, f4).above, 3.0);  // none: above the top
+  const StepTest any = [](const RampStep&) { return true; };
+  EXPECT_DOUBLE_EQ(onset_going_up(ramp, any).below, 2.0);  // all: below the first
+  ramp.planned = 6;                                        // a step not yet run: no bound
+  EXPECT_TRUE(std::isnan(onset_going_up(ramp, f4).above));
+  EXPECT_EQ(ramp_of("f_star0.3_box100_seed1_step04_gamma2.8"), "f_star0.3_box100_seed1");
 }
 
 TEST(BrokenLineFit, FindsAKnownBreakInExactData) {

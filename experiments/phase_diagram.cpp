@@ -1,0 +1,112 @@
+// phase_diagram: a simulated phase diagram in the Gamma - f* plane at N = 5.42
+// (Bizon et al. 1998, Figure 3 and "Transitions"), from ramps of Gamma up and
+// down at four f* (configs/sweeps/phase_diagram.toml), each step from the
+// final state of the one before. Every step's class and wave period go into
+// diagram.csv, which figures/fig3.gp draws with the paper's heuristic lines.
+//
+// The paper's statements, with the tolerances fixed before the runs (the
+// ramps step Gamma by 0.5, so an onset is known to +- 0.25):
+//   f/2 onset   going up, the first step with an f/2 pattern (stripes, squares,
+//               hexagons) within kOnsetTolerance of Gamma_c = pi^2/4 ~ 2.47,
+//               at every f* (the onsets of model/run/ramps.hpp)
+//   f/4 onset   going up, the first step with an f/4 pattern within
+//               kOnsetTolerance of Gamma_c2 = (2 pi)^2/6.8 ~ 5.81, at every f*
+//   f*_ss       among the steps with f/2 squares or stripes, squares below
+//               1/sqrt(8) ~ 0.35 and stripes above, in at least kShareToAgree of them
+//   f*_ss2      the same among f/4 squares and stripes about 1/sqrt(2) ~ 0.71
+//
+//   phase_diagram run [--jobs J] | point NAME... | list | verdict | rejudge
+// Writes data/phase_diagram/summary.csv (a row per step), diagram.csv and verdict.csv.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "model/io/atomic_file.hpp"
+#include "model/io/csv_table.hpp"
+#include "model/run/ramps.hpp"
+#include "model/run/sweep_cli.hpp"
+
+using namespace granular;
+
+namespace {
+
+constexpr double kGammaC = std::numbers::pi * std::numbers::pi / 4.0;
+constexpr double kGammaC2 = 4.0 * std::numbers::pi * std::numbers::pi / 6.8;
+const double kFssStar = 1.0 / std::sqrt(8.0);
+const double kFss2Star = 1.0 / std::sqrt(2.0);
+constexpr double kOnsetTolerance = 0.5;  // a step of the ramps
+constexpr double kShareToAgree = 0.8;
+
+// An onset going up against the paper's, as the verdict's cells: ours and the verdict.
+std::pair<std::string, std::string> judge_onset(const Onset& u, double paper) {
+  if (u.found()) return {number_or_empty(u.at), std::abs(u.at - paper) <= kOnsetTolerance ? "agrees" : "differs"};
+  if (!std::isnan(u.above))
+    return {"above " + fixed(u.above, 1), u.above > paper + kOnsetTolerance ? "differs" : "not yet decided"};
+  if (!std::isnan(u.below))
+    return {"below " + fixed(u.below, 1), u.below < paper - kOnsetTolerance ? "differs" : "not yet decided"};
+  return {"", "not yet decided"};
+}
+
+int verdict(const Sweep& sweep) {
+  const std::vector<Ramp> ramps = read_ramps(sweep, CsvTable::read(sweep.out_dir + "/summary.csv"));
+  double core_hours = 0.0;
+  for (const Ramp& ramp : ramps) core_hours += ramp.core_hours;
+
+  std::ostringstream diagram, v;
+  diagram << "# the phase diagram's steps (experiments/phase_diagram.cpp): gamma and f_star dimensionless; leg up "
+             "or down; pattern and period of the step's last window; settled yes or no\n"
+          << "ramp,f_star,gamma,leg,pattern,period,settled\n";
+  v << "# the phase diagram's statements (experiments/phase_diagram.cpp); cost in core-hours\n"
+    << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
+  // Squares below the crossover and stripes above, among the steps of one wave period.
+  struct Crossover {
+    double f_star;
+    int consistent = 0, counted = 0;
+  } ss{kFssStar}, ss2{kFss2Star};
+  for (const Ramp& ramp : ramps) {
+    const std::size_t top = ramp.up().size() - 1;
+    std::printf("ramp %s (f* = %.3f):", ramp.name.c_str(), ramp.f_star);
+    for (std::size_t k = 0; k < ramp.steps.size(); ++k) {
+      const RampStep& s = ramp.steps[k];
+      diagram << ramp.name << ',' << ramp.f_star << ',' << s.gamma << ',' << (k <= top ? "up" : "down") << ','
+              << s.pattern << ',' << s.period << ',' << (s.settled ? "yes" : "no") << '\n';
+      std::printf(" %.1f:%s@%s%s", s.gamma, s.pattern.c_str(), s.period.c_str(), s.settled ? "" : "?");
+      Crossover* c = s.period == "f/2" ? &ss : s.period == "f/4" ? &ss2 : nullptr;
+      if (c && (s.pattern == "squares" || s.pattern == "stripes")) {
+        ++c->counted;
+        c->consistent += (s.pattern == "squares") == (ramp.f_star < c->f_star);
+      }
+    }
+    std::printf("\n");
+    for (const auto& [period, paper] : {std::pair{"f/2", kGammaC}, std::pair{"f/4", kGammaC2}}) {
+      const std::string p = period;
+      const Onset u = onset_going_up(ramp, [&](const RampStep& s) { return patterned(s.pattern) && s.period == p; });
+      const auto [ours, judged] = judge_onset(u, paper);
+      v << p << " patterns going up at f* = " << ramp.f_star << ',' << paper << ',' << ours << ','
+        << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ',' << judged << ',' << core_hours << '\n';
+      std::printf("  %s onset going up: %s (%s)\n", p.c_str(), ours.c_str(), judged.c_str());
+    }
+  }
+  for (const auto& [name, c] : {std::pair{"f*_ss", ss}, std::pair{"f*_ss2", ss2}}) {
+    const double share = c.counted ? static_cast<double>(c.consistent) / c.counted : NAN;
+    const std::string judged = c.counted == 0 ? "not yet decided" : share >= kShareToAgree ? "agrees" : "differs";
+    v << "squares below " << name << " and stripes above (" << (c.f_star == kFssStar ? "f/2" : "f/4")
+      << " steps)," << c.f_star << ',' << c.consistent << " of " << c.counted << " steps,," << kShareToAgree
+      << " of them," << judged << ',' << core_hours << '\n';
+    std::printf("%s %.3f: %d of %d squares or stripes steps on the paper's side (%s)\n", name, c.f_star,
+                c.consistent, c.counted, judged.c_str());
+  }
+  std::printf("cost so far %.2f core-hours\n", core_hours);
+  write_text_atomically(sweep.out_dir + "/diagram.csv", diagram.str());
+  write_text_atomically(sweep.out_dir + "/verdict.csv", v.str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return sweep_main(argc, argv, {"phase_diagram", "phase_diagram: the Gamma - f* plane at N = 5.42, ramped up and down",
+                                 "configs/sweeps/phase_diagram.toml", verdict});
+}

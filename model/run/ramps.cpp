@@ -1,0 +1,77 @@
+#include "model/run/ramps.hpp"
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+namespace granular {
+
+namespace {
+
+std::size_t top_of(const std::vector<RampStep>& steps) {
+  std::size_t top = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    if (steps[k].gamma > steps[top].gamma) top = k;
+  return top;
+}
+
+// The first step of the leg whose test becomes `to` after a step where it was not.
+Onset crossing(std::span<const RampStep> leg, const StepTest& has, bool to) {
+  for (std::size_t k = 1; k < leg.size(); ++k)
+    if (has(leg[k]) == to && has(leg[k - 1]) != to)
+      return {.at = 0.5 * (leg[k].gamma + leg[k - 1].gamma),
+              .half_width = 0.5 * std::abs(leg[k].gamma - leg[k - 1].gamma)};
+  return {};
+}
+
+}  // namespace
+
+std::span<const RampStep> Ramp::up() const {
+  return steps.empty() ? std::span<const RampStep>() : std::span<const RampStep>(steps).first(top_of(steps) + 1);
+}
+
+std::span<const RampStep> Ramp::down() const {
+  return steps.empty() ? std::span<const RampStep>() : std::span<const RampStep>(steps).subspan(top_of(steps));
+}
+
+std::string ramp_of(const std::string& point) { return point.substr(0, point.find("_step")); }
+
+bool patterned(const std::string& pattern) {
+  return pattern == "stripes" || pattern == "squares" || pattern == "hexagons";
+}
+
+std::vector<Ramp> read_ramps(const Sweep& sweep, const CsvTable& summary) {
+  std::map<std::string, std::size_t> planned;
+  for (const SweepPoint& pt : sweep.points) ++planned[ramp_of(pt.name)];
+  std::vector<Ramp> ramps;
+  for (std::size_t r = 0; r < summary.rows(); ++r) {
+    const std::string name = ramp_of(summary.cell(r, "point"));
+    auto it = std::find_if(ramps.begin(), ramps.end(), [&](const Ramp& x) { return x.name == name; });
+    if (it == ramps.end()) {
+      Ramp ramp;
+      ramp.name = name;
+      ramp.f_star = summary.number(r, "f_star");
+      ramp.depth = summary.number(r, "depth");
+      ramp.planned = planned[name];
+      ramps.push_back(std::move(ramp));
+      it = ramps.end() - 1;
+    }
+    it->steps.push_back({summary.number(r, "gamma"), summary.cell(r, "pattern"), summary.cell(r, "period"),
+                         summary.cell(r, "settled") == "yes"});
+    it->core_hours += summary.number(r, "core_hours");
+  }
+  return ramps;
+}
+
+Onset onset_going_up(const Ramp& ramp, const StepTest& has) {
+  const std::span<const RampStep> up = ramp.up();
+  Onset onset = crossing(up, has, true);
+  if (onset.found() || !ramp.complete() || up.empty()) return onset;
+  if (std::none_of(up.begin(), up.end(), has)) onset.above = up.back().gamma;
+  else if (std::all_of(up.begin(), up.end(), has)) onset.below = up.front().gamma;
+  return onset;
+}
+
+Onset onset_coming_down(const Ramp& ramp, const StepTest& has) { return crossing(ramp.down(), has, false); }
+
+}  // namespace granular
