@@ -81,8 +81,8 @@ std::string status_of(const Sweep& sweep, const SweepPoint& pt) {
 // This build's classifier and settle rule on a recorded point's committed
 // cycle states (its checkpoint is not needed): each cycle classified anew at
 // the point's box and depth, then the rule applied at every check of the run
-// (each chunk of cycles, point.hpp). One line per recorded point; whether its row would change.
-// Returns how many would: those must be run again, not edited, because a row
+// (each chunk of cycles, point.hpp). One line per recorded point, whether its
+// row would change. Returns how many would: those must be run again, not edited, because a row
 // holds what only the run's fields give (the wave period, the spreads).
 int rejudge(const Sweep& sweep) {
   int changed = 0, recorded = 0;
@@ -108,7 +108,8 @@ int rejudge(const Sweep& sweep) {
                              (row.cell(0, "settled") == "yes" ? "settled" : "at its cap");
     const std::string after = std::string(to_string(now.last.pattern_class)) + " after " + std::to_string(stop) +
                               " cycles, " + (now.settled ? "settled" : "not settled");
-    const bool same = std::to_string(stop) == row.cell(0, "cycles") && now.settled == (row.cell(0, "settled") == "yes") &&
+    const bool same = std::to_string(stop) == row.cell(0, "cycles") &&
+                      now.settled == (row.cell(0, "settled") == "yes") &&
                       std::string(to_string(now.last.pattern_class)) == row.cell(0, "pattern");
     changed += !same;
     std::printf("%-48s %s%s\n", pt.name.c_str(), same ? "unchanged: " : "CHANGES: ",
