@@ -478,10 +478,6 @@ int main(int argc, char** argv) {
       one_ball(md, root + "/one_ball");
       claims(md, root, figures);
       shallow(md, root);
-      embedded(md, "The earlier regularisation study", root + "/regularisation/summary.txt",
-               "Scene (b)'s drive in L = 40 D for 60 unsettled cycles under each rebound floor and TC setting, one "
-               "seed each beside a second seed of the default (`scripts/regularisation-study`), before the "
-               "plate-contact fixes; the study above replaces it once it is complete,");
       embedded(md, "Speed", root + "/bench/engine_bench.txt",
                "Figure 1 scene (b) at full size after a warm-up (`make bench-b`); the target is at most 7 s per cycle,");
     } else {
