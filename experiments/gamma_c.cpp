@@ -62,7 +62,7 @@ int verdict(const Sweep& sweep) {
     std::printf("\n  Gamma_c up %.2f +- %.2f, down %.2f +- %.2f\n", u.at, u.half_width, d.at, d.half_width);
     onsets << ramp.name << ',' << ramp.f_star << ',' << ramp.depth << ',' << number_or_empty(u.at) << ','
            << number_or_empty(u.half_width) << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width)
-           << ',' << ramp.steps.size() << ',' << ramp.planned << '\n';
+           << ',' << ramp.steps.size() << ',' << ramp.planned.size() << '\n';
     std::string ours = number_or_empty(u.at), judged = "not yet decided";
     if (u.found()) {
       judged = std::abs(u.at - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs";

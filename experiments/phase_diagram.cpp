@@ -6,13 +6,16 @@
 //
 // The paper's statements, with the tolerances fixed before the runs (the
 // ramps step Gamma by 0.5, so an onset is known to +- 0.25):
-//   f/2 onset   going up, the first step with an f/2 pattern (stripes, squares,
-//               hexagons) within kOnsetTolerance of Gamma_c = pi^2/4 ~ 2.47,
-//               at every f* (the onsets of model/run/ramps.hpp)
-//   f/4 onset   going up, the first step with an f/4 pattern within
-//               kOnsetTolerance of Gamma_c2 = (2 pi)^2/6.8 ~ 5.81, at every f*
+//   f/2 onset   going up, the first step with waves at f/2 (not flat: the
+//               waves' period, from the kept fields, whatever the class)
+//               within kOnsetTolerance of Gamma_c = pi^2/4 ~ 2.47, at every f*
+//               (the onsets of model/run/ramps.hpp). By the period, not the
+//               class: the boxes hold about two f/4 wavelengths, where the
+//               classifier reads a pattern as disordered (lambda > 0.4 L).
+//   f/4 onset   the same for waves at f/4 against Gamma_c2 = (2 pi)^2/6.8 ~ 5.81
 //   f*_ss       among the steps with f/2 squares or stripes, squares below
-//               1/sqrt(8) ~ 0.35 and stripes above, in at least kShareToAgree of them
+//               1/sqrt(8) ~ 0.35 and stripes above, in at least kShareToAgree
+//               of them, and some on each side (else not yet decided)
 //   f*_ss2      the same among f/4 squares and stripes about 1/sqrt(2) ~ 0.71
 //
 //   phase_diagram run [--jobs J] | point NAME... | list | verdict | rejudge
@@ -63,7 +66,7 @@ int verdict(const Sweep& sweep) {
   // Squares below the crossover and stripes above, among the steps of one wave period.
   struct Crossover {
     double f_star;
-    int consistent = 0, counted = 0;
+    int consistent = 0, counted = 0, below = 0, above = 0;  // below, above: steps on each side of f_star
   } ss{kFssStar}, ss2{kFss2Star};
   for (const Ramp& ramp : ramps) {
     const std::size_t top = ramp.up().size() - 1;
@@ -77,21 +80,24 @@ int verdict(const Sweep& sweep) {
       if (c && (s.pattern == "squares" || s.pattern == "stripes")) {
         ++c->counted;
         c->consistent += (s.pattern == "squares") == (ramp.f_star < c->f_star);
+        ++(ramp.f_star < c->f_star ? c->below : c->above);
       }
     }
     std::printf("\n");
     for (const auto& [period, paper] : {std::pair{"f/2", kGammaC}, std::pair{"f/4", kGammaC2}}) {
       const std::string p = period;
-      const Onset u = onset_going_up(ramp, [&](const RampStep& s) { return patterned(s.pattern) && s.period == p; });
+      const Onset u = onset_going_up(ramp, [&](const RampStep& s) { return s.pattern != "flat" && s.period == p; });
       const auto [ours, judged] = judge_onset(u, paper);
-      v << p << " patterns going up at f* = " << ramp.f_star << ',' << paper << ',' << ours << ','
+      v << p << " waves going up at f* = " << ramp.f_star << ',' << paper << ',' << ours << ','
         << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ',' << judged << ',' << core_hours << '\n';
       std::printf("  %s onset going up: %s (%s)\n", p.c_str(), ours.c_str(), judged.c_str());
     }
   }
   for (const auto& [name, c] : {std::pair{"f*_ss", ss}, std::pair{"f*_ss2", ss2}}) {
     const double share = c.counted ? static_cast<double>(c.consistent) / c.counted : NAN;
-    const std::string judged = c.counted == 0 ? "not yet decided" : share >= kShareToAgree ? "agrees" : "differs";
+    const std::string judged = c.below == 0 || c.above == 0 ? "not yet decided"  // one side alone says nothing
+                               : share >= kShareToAgree            ? "agrees"
+                                                                   : "differs";
     v << "squares below " << name << " and stripes above (" << (c.f_star == kFssStar ? "f/2" : "f/4")
       << " steps)," << c.f_star << ',' << c.consistent << " of " << c.counted << " steps,," << kShareToAgree
       << " of them," << judged << ',' << core_hours << '\n';

@@ -17,7 +17,10 @@ if (!exists("fig1")) fig1 = system("dirname '".data."'").'/fig1'
 if (!exists("out")) out = 'figures/fig3'
 diagram = data.'/diagram.csv'
 panels = fig1.'/summary.csv'
-steps = system("test -f '".diagram."' && grep -c '^[^#r]' '".diagram."' || echo 0") + 0
+# The steps recorded: the lines of diagram.csv but its comments and its header.
+steps = system("test -f '".diagram."' && grep -vc '^#' '".diagram."' || echo 1") - 1
+# Without a Figure 1 folder the panels are left out (gnuplot warns of the file).
+has_panels = system("test -r '".panels."' && echo 1 || echo 0") + 0
 
 gamma_c = pi**2 / 4
 gamma_c2 = (2 * pi)**2 / 6.8
@@ -53,6 +56,7 @@ set style line 1 lc rgb '#1f5fbf' pt 5 ps 1.3  # f/2
 set style line 2 lc rgb '#c0392b' pt 5 ps 1.3  # f/4
 set style line 3 lc rgb '#7f7f7f' pt 6 ps 1.1  # flat
 set style line 4 lc rgb '#7f7f7f' pt 2 ps 1.1  # disordered
+set style line 5 lc rgb '#2e8b57' pt 4 ps 1.1  # a pattern at another period (f) or none found
 
 do for [ext in "png pdf"] {
   if (ext eq "png") { set terminal pngcairo size 1100,750 enhanced font ',11' } \
@@ -65,10 +69,19 @@ do for [ext in "png pdf"] {
          '' using (px('squares', 'f/4')):3 with points ls 2 pt 5 title 'squares f/4', \
          '' using (px('stripes', 'f/4')):3 with points ls 2 pt 11 title 'stripes f/4', \
          '' using (px('hexagons', 'f/4')):3 with points ls 2 pt 9 title 'hexagons f/4', \
+         '' using ((strcol(5) eq 'stripes' || strcol(5) eq 'squares' || strcol(5) eq 'hexagons') && \
+                   strcol(6) ne 'f/2' && strcol(6) ne 'f/4' ? x($2, strcol(4)) : NaN):3 \
+            with points ls 5 title 'pattern, other period', \
          '' using (strcol(5) eq 'flat' ? x($2, strcol(4)) : NaN):3 with points ls 3 title 'flat', \
          '' using (strcol(5) eq 'disordered' ? x($2, strcol(4)) : NaN):3 with points ls 4 title 'disordered', \
-         panels using 3:2:(sprintf('(%s)', strcol(1))) every ::1 with labels point pt 7 ps 0.5 offset 0,1 font ',12' title 'Fig. 1 panels'
+         panels using 3:2:(sprintf('(%s)', strcol(1))) every ::1 with labels point pt 7 ps 0.5 \
+            offset 0,1 font ',12' title 'Fig. 1 panels'
   } else {
-    plot panels using 3:2:(sprintf('(%s)', strcol(1))) every ::1 with labels font ',12' title 'Fig. 1 panels (no ramps recorded yet)'
+    if (has_panels) {
+      plot panels using 3:2:(sprintf('(%s)', strcol(1))) every ::1 with labels point pt 7 ps 0.5 offset 0,1 \
+           font ',12' title 'Fig. 1 panels (no ramps recorded yet)'
+    } else {
+      plot NaN title 'no ramps recorded yet'
+    }
   }
 }

@@ -171,20 +171,20 @@ TEST(ClassifyPatternAt, FlatFieldsAreFlatByTheSameRuleAsClassifyPattern) {
   EXPECT_EQ(classify_pattern_at(weak, 100, 1.0, 1.0), Pattern::flat);
 }
 
-TEST(ClassifyPatternAt, ALowPeakFractionIsARoughTopOnlyBelowHalfTheLayersDepth) {
+TEST(ClassifyPatternAt, ALowPeakFractionIsARoughTopOnlyBelowTheLayersDepth) {
   // Hand-set observables: no pattern's share of the power (F = 0.6) at a
-  // contrast of 2 D, a wavelength of 20 D with weak symmetry.
+  // contrast of 4 D, a wavelength of 20 D with weak symmetry.
   PatternObservables o;
   o.wavelength.found = true;
   o.wavelength.wavelength = 20.0;
   o.wavelength.wavenumber = 2.0 * std::numbers::pi / 20.0;
   o.symmetry = {0.1, 0.1, 0.1};
-  o.contrast = 2.0;
+  o.contrast = 4.0;
   o.peak_fraction = 0.6;
   EXPECT_EQ(classify_pattern_at(o, 100, 1.0), Pattern::flat);  // depth unknown: as before the bound
-  EXPECT_EQ(classify_pattern_at(o, 100, 1.0, kFlatContrastThresholdD, 5.42), Pattern::flat);  // 2 < 2.71
-  EXPECT_EQ(classify_pattern_at(o, 100, 1.0, kFlatContrastThresholdD, 2.71), Pattern::disordered);  // 2 > 1.355
-  o.contrast = 1.3;
+  EXPECT_EQ(classify_pattern_at(o, 100, 1.0, kFlatContrastThresholdD, 5.42), Pattern::flat);  // 4 < 5.42
+  EXPECT_EQ(classify_pattern_at(o, 100, 1.0, kFlatContrastThresholdD, 2.71), Pattern::disordered);  // 4 > 2.71
+  o.contrast = 2.6;
   EXPECT_EQ(classify_pattern_at(o, 100, 1.0, kFlatContrastThresholdD, 2.71), Pattern::flat);
   // The bound is on the peak-fraction clause only: a small contrast is flat at any depth.
   o.contrast = 0.05;
@@ -195,7 +195,7 @@ TEST(ClassifyPatternAt, ALatticeOfSharpBumpsIsNotARoughTopOfAShallowLayer) {
   // The case the bound is for: squares of lambda = L/3 whose crests are sharp,
   // h = A exp(beta (cos kx + cos ky - 2)), put most of their power into
   // harmonics beyond the annulus, so the peak-fraction clause alone calls them
-  // flat; at a contrast of 3 D above a layer of depth 2.71 they are a pattern.
+  // flat; at a contrast of 3 D (1.1 H) above a layer of depth 2.71 they are a pattern.
   const int n = 100;
   const double k = 2.0 * std::numbers::pi / (n / 3.0);
   std::vector<double> grid(static_cast<std::size_t>(n * n));

@@ -317,8 +317,8 @@ TEST(Sweep, EpsFitVerdictDecidesTheDropFromTheRecordedWavelengths) {
 
 // The onset's verdict on hand-written rows of the quick preset's ramp (Gamma
 // 2.2, 3.0, 2.2 at f* = 0.44): a crossing between 2.2 and 3.0 is an onset at
-// 2.6, within 0.3 of pi^2/4; a ramp run to its end with no pattern bounds the
-// onset above its top, 3.0, beyond the tolerance; an unfinished one decides nothing.
+// 2.6, within 0.3 of pi^2/4; an up leg run to its top with no pattern bounds
+// the onset above it, 3.0, beyond the tolerance; one short of its top decides nothing.
 std::string gamma_c_verdict(const std::vector<std::string>& patterns) {
   TempFolder out;
   const std::filesystem::path points = out.path() / "quick" / "gamma_c" / "points";
@@ -341,15 +341,16 @@ std::string gamma_c_verdict(const std::vector<std::string>& patterns) {
 TEST(Sweep, GammaCVerdictBoundsTheOnsetOfARampWithoutACrossing) {
   EXPECT_NE(gamma_c_verdict({"flat", "squares", "flat"}).find(",2.6,0.4,0.3,agrees,"), std::string::npos);
   EXPECT_NE(gamma_c_verdict({"flat", "flat", "flat"}).find(",above 3.0,,0.3,differs,"), std::string::npos);
-  EXPECT_NE(gamma_c_verdict({"flat", "flat"}).find(",not yet decided,"), std::string::npos);
+  EXPECT_NE(gamma_c_verdict({"flat", "flat"}).find(",above 3.0,,0.3,differs,"), std::string::npos);  // up leg done
+  EXPECT_NE(gamma_c_verdict({"flat"}).find(",not yet decided,"), std::string::npos);
 }
 
 // model/run/ramps.hpp on a hand-made ramp: its legs split at its highest
-// Gamma, onsets are midpoints of the crossing steps, and a complete ramp with
-// no crossing bounds its onset beyond its steps.
-TEST(Ramps, OnsetsAreCrossingMidpointsOrBoundsOfACompleteRamp) {
+// Gamma, onsets are midpoints of the crossing steps, and an up leg run to its
+// top with no crossing bounds its onset beyond its steps.
+TEST(Ramps, OnsetsAreCrossingMidpointsOrBoundsOfAnUpLegRunToItsTop) {
   Ramp ramp;
-  ramp.planned = 5;
+  ramp.planned = {2.0, 2.5, 3.0, 2.5, 2.0};
   for (const auto& [gamma, pattern, period] : std::vector<std::tuple<double, std::string, std::string>>{
            {2.0, "flat", "f/2"}, {2.5, "squares", "f/2"}, {3.0, "squares", "f/2"}, {2.5, "squares", "f/2"},
            {2.0, "flat", "f/2"}})
@@ -365,8 +366,12 @@ TEST(Ramps, OnsetsAreCrossingMidpointsOrBoundsOfACompleteRamp) {
   EXPECT_DOUBLE_EQ(onset_going_up(ramp, f4).above, 3.0);  // none: above the top
   const StepTest any = [](const RampStep&) { return true; };
   EXPECT_DOUBLE_EQ(onset_going_up(ramp, any).below, 2.0);  // all: below the first
-  ramp.planned = 6;                                        // a step not yet run: no bound
-  EXPECT_TRUE(std::isnan(onset_going_up(ramp, f4).above));
+  ramp.planned = {2.0, 2.5, 3.0, 2.5, 2.0, 1.5, 1.0};  // its top run, the down leg not finished: bounded
+  EXPECT_DOUBLE_EQ(onset_going_up(ramp, f4).above, 3.0);
+  Ramp climbing;  // its first three steps run, its top (3.5) not yet: no bound
+  climbing.planned = {2.0, 2.5, 3.0, 3.5, 3.0, 2.5};
+  climbing.steps.assign(ramp.steps.begin(), ramp.steps.begin() + 3);
+  EXPECT_TRUE(std::isnan(onset_going_up(climbing, f4).above));
   EXPECT_EQ(ramp_of("f_star0.3_box100_seed1_step04_gamma2.8"), "f_star0.3_box100_seed1");
 }
 

@@ -186,18 +186,21 @@
 //     the paper preset can.
 //   Like the symmetry thresholds, fixed on synthetic fields, not on a run.
 //
-// Rough, not deformed: kMaxRoughTopContrastFraction = 0.5 of the layer's depth
-// H (layer_depth, scene.hpp). A rough top is a flat layer's: its surface
-// departs from the mean by a fraction of a sphere to a sphere, whatever the
-// layer's depth. A surface whose departures are half the layer's depth across
-// the box has moved half the layer's mass sideways (a column's height is its
-// mass): that is a deformed layer, a pattern, however its power is spread.
-// This is where the peak-fraction test does not reach: a strongly nonlinear
-// pattern (a network of sharp ridges around wide cells, Figure 2's shallow
-// layer at low f*) puts much of its power into harmonics outside the annulus
-// and can fall below 0.7. The bound is a statement about mass, not fitted to
-// fields; with H unknown (the default) the clause applies at any contrast, as
-// before it. At the paper's depths it is 1.35 D (N = 2.71) and 2.7 D (N = 5.42).
+// Rough, not deformed: kMaxRoughTopContrastFraction = 1 (times the layer's
+// depth at rest H; layer_depth, scene.hpp). A rough top is a flat layer's: its
+// surface departs from the mean by a fraction of a sphere to a few spheres,
+// more as the layer dilates in flight. A surface whose RMS departure is the
+// layer's whole depth is no longer a top over a layer: in places the plate is
+// bare and elsewhere the layer stands twice as high, a deformed layer, a
+// pattern, however its power is spread. This is where the peak-fraction test
+// does not reach: a strongly nonlinear pattern (a network of sharp ridges
+// around wide cells, Figure 2's shallow layer at f* = 0.15, contrast 2.2 H)
+// puts much of its power into harmonics outside the annulus and can fall
+// below 0.7. The bound is set by that geometry, not fitted to fields: the
+// committed flat layers with F < 0.7 reach about 0.5 H in single cycles
+// (panel (e) in the soak, N = 5.42; N = 2.71 at Gamma = 4.6). With H unknown
+// (the default) the clause applies at any contrast, as before it. At the
+// paper's depths it is 2.7 D (N = 2.71) and 5.4 D (N = 5.42).
 //
 // temporal_correlations(fields at the same drive phase on cycles k, k+1, ...):
 //   C(a, b) = Pearson correlation over cells of a.heights and b.heights (0 if
@@ -256,7 +259,7 @@ inline constexpr double kMaxWavelengthFraction = 0.4;          // lambda / L, ev
 inline constexpr double kMaxHexagonWavelengthFraction = 0.32;  // lambda / L, hexagons
 inline constexpr int kIdealOrientationCount = 3;
 inline constexpr double kMinPeakFraction = 0.7;  // below: no wavelength, a rough surface (flat)
-inline constexpr double kMaxRoughTopContrastFraction = 0.5;  // of H: above it, a deformed layer, not a rough top
+inline constexpr double kMaxRoughTopContrastFraction = 1.0;  // of H: above it, a deformed layer, not a rough top
 
 inline constexpr double kStrongCorrelation = 0.5;
 inline constexpr double kWeakCorrelation = 0.2;

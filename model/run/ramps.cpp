@@ -40,12 +40,29 @@ bool patterned(const std::string& pattern) {
   return pattern == "stripes" || pattern == "squares" || pattern == "hexagons";
 }
 
+bool Ramp::up_complete() const {
+  if (planned.empty()) return false;
+  const auto top = static_cast<std::size_t>(std::max_element(planned.begin(), planned.end()) - planned.begin());
+  return steps.size() > top;
+}
+
 std::vector<Ramp> read_ramps(const Sweep& sweep, const CsvTable& summary) {
-  std::map<std::string, std::size_t> planned;
-  for (const SweepPoint& pt : sweep.points) ++planned[ramp_of(pt.name)];
+  std::map<std::string, std::vector<double>> planned;
+  std::map<std::string, const SweepPoint*> by_name;
+  for (const SweepPoint& pt : sweep.points) {
+    planned[ramp_of(pt.name)].push_back(pt.scene.gamma);
+    by_name[pt.name] = &pt;
+  }
   std::vector<Ramp> ramps;
+  std::map<std::string, bool> stopped;  // a ramp past a step not recorded
   for (std::size_t r = 0; r < summary.rows(); ++r) {
-    const std::string name = ramp_of(summary.cell(r, "point"));
+    const std::string point = summary.cell(r, "point");
+    const std::string name = ramp_of(point);
+    const auto pt = by_name.find(point);
+    if (stopped[name] || pt == by_name.end() || !point_recorded(sweep, *pt->second)) {
+      stopped[name] = true;
+      continue;
+    }
     auto it = std::find_if(ramps.begin(), ramps.end(), [&](const Ramp& x) { return x.name == name; });
     if (it == ramps.end()) {
       Ramp ramp;
@@ -66,7 +83,7 @@ std::vector<Ramp> read_ramps(const Sweep& sweep, const CsvTable& summary) {
 Onset onset_going_up(const Ramp& ramp, const StepTest& has) {
   const std::span<const RampStep> up = ramp.up();
   Onset onset = crossing(up, has, true);
-  if (onset.found() || !ramp.complete() || up.empty()) return onset;
+  if (onset.found() || !ramp.up_complete() || up.empty()) return onset;
   if (std::none_of(up.begin(), up.end(), has)) onset.above = up.back().gamma;
   else if (std::all_of(up.begin(), up.end(), has)) onset.below = up.front().gamma;
   return onset;

@@ -8,8 +8,8 @@
 // from there to its last. The onset going up is the midpoint between the last
 // step without the state and the first with it (uncertainty: half the step);
 // coming down, between the last with it and the first without. A ramp run to
-// its end without a crossing going up bounds the onset beyond its steps: above
-// its top if no step had the state, below its first if every one had.
+// its top without a crossing going up bounds the onset beyond its steps: above
+// the top if no step had the state, below the first if every one had.
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -31,9 +31,10 @@ struct RampStep {
 struct Ramp {
   std::string name;  // its points' name before "_step"
   double f_star = 0.0, depth = 0.0, core_hours = 0.0;
-  std::size_t planned = 0;       // its steps in the sweep
-  std::vector<RampStep> steps;   // those recorded, in order
-  [[nodiscard]] bool complete() const { return steps.size() == planned; }
+  std::vector<double> planned;  // the Gamma of each of its steps in the sweep
+  std::vector<RampStep> steps;  // those recorded, in order (a run stops at the first it has not recorded)
+  // Whether the up leg has run to its top: the sweep's highest step is recorded.
+  [[nodiscard]] bool up_complete() const;
   [[nodiscard]] std::span<const RampStep> up() const;
   [[nodiscard]] std::span<const RampStep> down() const;
 };
@@ -42,7 +43,9 @@ struct Ramp {
 std::string ramp_of(const std::string& point);
 
 // The ramps of a sweep in the order of their first recorded step, from its
-// summary (columns point, gamma, f_star, depth, pattern, period, settled, core_hours).
+// summary (columns point, gamma, f_star, depth, pattern, period, settled,
+// core_hours): its recorded steps only (point_recorded), up to the first one
+// that is not, as a partial step's class is not yet its own.
 std::vector<Ramp> read_ramps(const Sweep& sweep, const CsvTable& summary);
 
 // Stripes, squares or hexagons.
@@ -56,7 +59,8 @@ struct Onset {
   [[nodiscard]] bool found() const { return !std::isnan(at); }
 };
 
-// The onset of `has` going up the ramp (with its bounds), and coming down (a crossing only).
+// The onset of `has` going up the ramp (with its bounds once the up leg is
+// complete), and coming down (a crossing only).
 Onset onset_going_up(const Ramp& ramp, const StepTest& has);
 Onset onset_coming_down(const Ramp& ramp, const StepTest& has);
 

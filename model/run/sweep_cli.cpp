@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <span>
 #include <string>
 #include <thread>
@@ -82,13 +83,27 @@ std::string status_of(const Sweep& sweep, const SweepPoint& pt) {
 // cycle states (its checkpoint is not needed): each cycle classified anew at
 // the point's box and depth, then the rule applied at every check of the run
 // (each chunk of cycles, point.hpp). One line per recorded point, whether its
-// row would change. Returns how many would: those must be run again, not edited, because a row
-// holds what only the run's fields give (the wave period, the spreads).
+// row would change. Returns how many would: those must be run again, not
+// edited, because a row holds what only the run's fields give (the wave
+// period, the spreads); and so must every later step of a ramp, which began
+// from the changed step's final state. A row compares in its class, share,
+// settled and cycles. Limits: a row run past today's cap is judged over all its
+// cycles (it is recorded, point_recorded); the states hold 6 significant
+// digits, so a value at a threshold could read otherwise; and a point resumed
+// across builds was checked by the older build before its resume, so a change
+// there is cleared only by running it from the start.
 int rejudge(const Sweep& sweep) {
   int changed = 0, recorded = 0;
+  std::set<std::string> changed_names;  // a ramp step after a changed one began from a state that is gone
   for (const SweepPoint& pt : sweep.points) {
     if (!point_recorded(sweep, pt)) continue;
     ++recorded;
+    if (!pt.continues_from.empty() && changed_names.contains(pt.continues_from)) {
+      changed_names.insert(pt.name);
+      ++changed;
+      std::printf("%-48s CHANGES: it continues from %s, which does\n", pt.name.c_str(), pt.continues_from.c_str());
+      continue;
+    }
     const PointPaths paths = point_paths(sweep, pt);
     const CsvTable row = CsvTable::read(paths.row);
     std::vector<CycleState> states = read_cycle_states_csv(paths.states);
@@ -110,8 +125,10 @@ int rejudge(const Sweep& sweep) {
                               " cycles, " + (now.settled ? "settled" : "not settled");
     const bool same = std::to_string(stop) == row.cell(0, "cycles") &&
                       now.settled == (row.cell(0, "settled") == "yes") &&
-                      std::string(to_string(now.last.pattern_class)) == row.cell(0, "pattern");
+                      std::string(to_string(now.last.pattern_class)) == row.cell(0, "pattern") &&
+                      std::abs(now.last.class_share - row.number(0, "class_share")) < 1e-9;
     changed += !same;
+    if (!same) changed_names.insert(pt.name);
     std::printf("%-48s %s%s\n", pt.name.c_str(), same ? "unchanged: " : "CHANGES: ",
                 same ? then.c_str() : (then + " -> " + after).c_str());
   }
