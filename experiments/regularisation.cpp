@@ -124,7 +124,10 @@ int verdict(const Sweep& sweep) {
         const bool same_class = std::includes(d.classes.begin(), d.classes.end(), s.classes.begin(), s.classes.end());
         class_verdict = same_class ? "agrees" : "differs";
         for (const std::string& c : s.classes) ours += (ours.empty() ? "" : " / ") + c;
-        const bool flat = d.classes.count("flat at unknown") + s.classes.count("flat at unknown") > 0;
+        // Flat at any period: a flat layer's class reads "flat at f/4" as well as "flat at unknown".
+        const auto is_flat = [](const std::string& c) { return c.starts_with("flat at "); };
+        const bool flat = std::any_of(d.classes.begin(), d.classes.end(), is_flat) ||
+                          std::any_of(s.classes.begin(), s.classes.end(), is_flat);
         const double relative = s.lambda / d.lambda - 1.0;
         change = fixed(relative, 3);
         error = fixed(std::hypot(s.lambda_error, d.lambda_error) / d.lambda, 3);
