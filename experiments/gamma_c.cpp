@@ -63,16 +63,7 @@ int verdict(const Sweep& sweep) {
     onsets << ramp.name << ',' << ramp.f_star << ',' << ramp.depth << ',' << number_or_empty(u.at) << ','
            << number_or_empty(u.half_width) << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width)
            << ',' << ramp.steps.size() << ',' << ramp.planned.size() << '\n';
-    std::string ours = number_or_empty(u.at), judged = "not yet decided";
-    if (u.found()) {
-      judged = std::abs(u.at - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs";
-    } else if (!std::isnan(u.above)) {
-      ours = "above " + fixed(u.above, 1);
-      if (u.above > kPaperGammaC + kOnsetTolerance) judged = "differs";
-    } else if (!std::isnan(u.below)) {
-      ours = "below " + fixed(u.below, 1);
-      if (u.below < kPaperGammaC - kOnsetTolerance) judged = "differs";
-    }
+    const auto [ours, judged] = judge_onset(u, kPaperGammaC, kOnsetTolerance);
     if (judged == "not yet decided") decided = false;
     else all_agree = all_agree && judged == "agrees";
     if (u.found() && d.found()) {

@@ -42,16 +42,6 @@ const double kFss2Star = 1.0 / std::sqrt(2.0);
 constexpr double kOnsetTolerance = 0.5;  // a step of the ramps
 constexpr double kShareToAgree = 0.8;
 
-// An onset going up against the paper's, as the verdict's cells: ours and the verdict.
-std::pair<std::string, std::string> judge_onset(const Onset& u, double paper) {
-  if (u.found()) return {number_or_empty(u.at), std::abs(u.at - paper) <= kOnsetTolerance ? "agrees" : "differs"};
-  if (!std::isnan(u.above))
-    return {"above " + fixed(u.above, 1), u.above > paper + kOnsetTolerance ? "differs" : "not yet decided"};
-  if (!std::isnan(u.below))
-    return {"below " + fixed(u.below, 1), u.below < paper - kOnsetTolerance ? "differs" : "not yet decided"};
-  return {"", "not yet decided"};
-}
-
 int verdict(const Sweep& sweep) {
   const std::vector<Ramp> ramps = read_ramps(sweep, CsvTable::read(sweep.out_dir + "/summary.csv"));
   double core_hours = 0.0;
@@ -87,7 +77,7 @@ int verdict(const Sweep& sweep) {
     for (const auto& [period, paper] : {std::pair{"f/2", kGammaC}, std::pair{"f/4", kGammaC2}}) {
       const std::string p = period;
       const Onset u = onset_going_up(ramp, [&](const RampStep& s) { return s.pattern != "flat" && s.period == p; });
-      const auto [ours, judged] = judge_onset(u, paper);
+      const auto [ours, judged] = judge_onset(u, paper, kOnsetTolerance);
       v << p << " waves going up at f* = " << ramp.f_star << ',' << paper << ',' << ours << ','
         << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ',' << judged << ',' << core_hours << '\n';
       std::printf("  %s onset going up: %s (%s)\n", p.c_str(), ours.c_str(), judged.c_str());

@@ -91,4 +91,14 @@ Onset onset_going_up(const Ramp& ramp, const StepTest& has) {
 
 Onset onset_coming_down(const Ramp& ramp, const StepTest& has) { return crossing(ramp.down(), has, false); }
 
+OnsetVerdict judge_onset(const Onset& onset, double paper, double tolerance) {
+  if (onset.found())
+    return {number_or_empty(onset.at), std::abs(onset.at - paper) <= tolerance ? "agrees" : "differs"};
+  if (!std::isnan(onset.above))
+    return {"above " + fixed(onset.above, 1), onset.above > paper + tolerance ? "differs" : "not yet decided"};
+  if (!std::isnan(onset.below))
+    return {"below " + fixed(onset.below, 1), onset.below < paper - tolerance ? "differs" : "not yet decided"};
+  return {"", "not yet decided"};
+}
+
 }  // namespace granular

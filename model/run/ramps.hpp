@@ -64,4 +64,12 @@ struct Onset {
 Onset onset_going_up(const Ramp& ramp, const StepTest& has);
 Onset onset_coming_down(const Ramp& ramp, const StepTest& has);
 
+// An onset going up against the paper's value, as a verdict's cells: ours (the
+// crossing, "above G" or "below G", or empty) and agrees / differs / not yet
+// decided (a bound decides only when it lies beyond the tolerance).
+struct OnsetVerdict {
+  std::string ours, verdict;
+};
+OnsetVerdict judge_onset(const Onset& onset, double paper, double tolerance);
+
 }  // namespace granular
