@@ -29,17 +29,24 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
 
-# The claims with a sweep of their own, from configs/claims.csv (the one place a
-# claim is registered): their drivers are built in experiments/, and tests/
-# runs each one's quick preset and make verify with them.
+# The claims, from configs/claims.csv (the one place a claim is registered):
+# those with a sweep of their own and those judged from other claims' points
+# (an empty sweep). Their drivers are built in experiments/, and tests/ runs
+# each sweep's quick preset and make verify with them.
 set(claims_file "${CMAKE_CURRENT_SOURCE_DIR}/configs/claims.csv")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${claims_file}")
 file(READ "${claims_file}" claims_text)
-string(REGEX MATCHALL "\n[a-z0-9_]+,[^,\n]*,configs/sweeps/" claim_heads "${claims_text}")
-set(GRANULAR_SWEEP_CLAIMS "")
-foreach(head IN LISTS claim_heads)
-  string(REGEX MATCH "[a-z0-9_]+" claim "${head}")
-  list(APPEND GRANULAR_SWEEP_CLAIMS "${claim}")
+foreach(kind IN ITEMS SWEEP DERIVED)
+  if(kind STREQUAL "SWEEP")
+    string(REGEX MATCHALL "\n[a-z0-9_]+,[^,\n]*,configs/sweeps/" claim_heads "${claims_text}")
+  else()
+    string(REGEX MATCHALL "\n[a-z0-9_]+,[^,\n]*,," claim_heads "${claims_text}")
+  endif()
+  set(GRANULAR_${kind}_CLAIMS "")
+  foreach(head IN LISTS claim_heads)
+    string(REGEX MATCH "[a-z0-9_]+" claim "${head}")
+    list(APPEND GRANULAR_${kind}_CLAIMS "${claim}")
+  endforeach()
 endforeach()
 
 add_subdirectory(model)

@@ -14,11 +14,14 @@ BIN := $(BUILD)/experiments
 # resuming its checkpoint), then does the same for OUT. What each runs, and its
 # cost: configs/sweeps/CLAIM.toml, scripts/plan-all, the report.
 SWEEP_CLAIMS := $(shell . scripts/claims.sh && sweep_claim_rows configs/claims.csv)
+# The claims judged from other claims' points (an empty sweep), as
+# CLAIM:TARGET: make TARGET recomputes the verdict from DATA in seconds.
+DERIVED_CLAIMS := $(shell . scripts/claims.sh && derived_claim_rows configs/claims.csv)
 claim_driver = $(word 1,$(subst :, ,$(1)))
 claim_target = $(word 2,$(subst :, ,$(1)))
 claim_figure = $(word 3,$(subst :, ,$(1)))
 
-.PHONY: build deps drivers test verify figures compare paper fss fig4-run fig1-quick-panels test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep all quick fig1 fig1-quick fig2-quick cost-error fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare paper fig4-run fig1-quick-panels test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep all quick fig1 fig1-quick fig2-quick cost-error fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -129,7 +132,7 @@ all: drivers
 	@$(foreach c,$(SWEEP_CLAIMS),$(MAKE) --no-print-directory $(call claim_target,$(c))-run &&) true
 	$(BIN)/cost_error --data $(OUT) > /dev/null
 	$(BIN)/one_ball --out $(OUT)/one_ball > /dev/null
-	$(BIN)/fss --root $(OUT)
+	@$(foreach c,$(DERIVED_CLAIMS),$(BIN)/$(call claim_driver,$(c)) --root $(OUT) &&) true
 	$(BIN)/report --root $(OUT)
 	@$(if $(filter $(DATA),$(OUT)),echo "make compare: skipped (OUT is the committed tree itself)",$(MAKE) --no-print-directory compare)
 
@@ -169,7 +172,8 @@ fig1-quick-panels:
 	gnuplot -e "data='data/quick/fig1'; out='figures/quick/fig1'" figures/fig1.gp
 
 # The claim drivers and the runner, without the tests and benchmarks.
-DRIVERS := granular fig1 fig4 cost_error one_ball report same_result compare paper_tex $(foreach c,$(SWEEP_CLAIMS),$(call claim_driver,$(c))) fss
+DRIVERS := granular fig1 fig4 cost_error one_ball report same_result compare paper_tex \
+  $(foreach c,$(SWEEP_CLAIMS) $(DERIVED_CLAIMS),$(call claim_driver,$(c)))
 drivers: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 	@cmake --build $(BUILD) -j $(JOBS) --target $(DRIVERS)
@@ -216,10 +220,14 @@ fig2-quick: drivers
 cost-error: drivers
 	$(BIN)/cost_error --data $(DATA)
 
-# The square-stripe crossover at Gamma = 3 from the recorded points of DATA
-# (experiments/fss.cpp; seconds, no runs of its own).
-fss: drivers
-	$(BIN)/fss --root $(DATA)
+# The claims judged from other claims' points (experiments/fss.cpp,
+# gamma_c2.cpp; seconds, no runs of their own).
+define derived_claim_target
+.PHONY: $(2)
+$(2): drivers
+	$$(BIN)/$(1) --root $$(DATA)
+endef
+$(foreach c,$(DERIVED_CLAIMS),$(eval $(call derived_claim_target,$(call claim_driver,$(c)),$(call claim_target,$(c)))))
 
 # The transition claims gamma-c, fss, gamma-c2 and fss2 on the one-ball model of
 # the paper's heuristics (experiments/one_ball.cpp): builds only its driver and

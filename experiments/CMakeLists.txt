@@ -17,11 +17,15 @@ add_executable(compare compare.cpp)
 target_link_libraries(compare PRIVATE granular_model CLI11::CLI11)
 add_executable(paper_tex paper_tex.cpp)
 target_link_libraries(paper_tex PRIVATE granular_model CLI11::CLI11)
-add_executable(fss fss.cpp)
-target_link_libraries(fss PRIVATE granular_model CLI11::CLI11)
 
 # A driver per claim with a sweep of its own (configs/claims.csv), one file each.
 foreach(claim IN LISTS GRANULAR_SWEEP_CLAIMS)
   add_executable(${claim} ${claim}.cpp)
   target_link_libraries(${claim} PRIVATE granular_model)
+endforeach()
+
+# A driver per claim judged from other claims' points (an empty sweep), reading ROOT.
+foreach(claim IN LISTS GRANULAR_DERIVED_CLAIMS)
+  add_executable(${claim} ${claim}.cpp)
+  target_link_libraries(${claim} PRIVATE granular_model CLI11::CLI11)
 endforeach()

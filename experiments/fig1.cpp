@@ -73,7 +73,6 @@ Preset preset(const std::string& name, const std::string& root) {
 
 constexpr std::int64_t output_cycles = 4;   // cycles of fields in panel_PANEL.h5: one f/4 period
 constexpr std::int64_t chunk_cycles = 10;   // the settle rule is checked every chunk
-constexpr std::int64_t trace_cycles = 8;    // cycles in the Figure 4 trace
 
 std::string join(const std::string& dir, const std::string& name) { return dir + "/" + name; }
 
@@ -128,7 +127,7 @@ PanelOutputs write_panel(const std::string& panel, const Scene& scene, const Lay
   write_recent_fields(stem + ".h5", panel, scene, record, output_cycles);
   const std::vector<CycleState> states = cycle_states(record, scene.particles);
   write_text_atomically(stem + ".states.csv", cycle_states_csv(states));
-  write_text_atomically(stem + ".trace.csv", layer_trace_csv(scene, record, trace_cycles));
+  write_text_atomically(stem + ".trace.csv", layer_trace_csv(scene, record, kLayerTraceCycles));
 
   const auto opt = [](const std::optional<double>& v) {
     std::ostringstream o;

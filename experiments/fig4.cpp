@@ -29,42 +29,11 @@
 #include "model/io/csv_table.hpp"
 #include "model/observe/layer_flight.hpp"
 #include "model/engine/units.hpp"
+#include "model/run/point.hpp"
 
 using namespace granular;
 
 namespace {
-
-struct Trace {
-  std::string path;
-  double T = 0.0, A = 0.0;  // drive period sqrt(D/g), amplitude D
-  std::vector<double> time, plate, bottom;
-};
-
-double number_after(const std::string& line, const std::string& key, const std::string& path) {
-  const auto at = line.find(key);
-  if (at == std::string::npos) throw std::runtime_error(path + ": first line names no '" + key + "'");
-  const char* begin = line.c_str() + at + key.size();
-  char* end = nullptr;
-  const double v = std::strtod(begin, &end);
-  if (end == begin || !std::isfinite(v) || v <= 0.0)
-    throw std::runtime_error(path + ": no positive number after '" + key + "'");
-  return v;
-}
-
-// panel_PANEL.trace.csv: '# drive period T = <T> sqrt(D/g), amplitude A = <A> D; ...', a header, rows.
-Trace read_trace(const std::string& path) {
-  const CsvTable table = CsvTable::read(path);
-  if (table.comments().empty()) throw std::runtime_error(path + ": no comment line");
-  Trace tr;
-  tr.path = path;
-  tr.T = number_after(table.comments().front(), "T = ", path);
-  tr.A = number_after(table.comments().front(), "A = ", path);
-  tr.time = table.numbers("time");
-  tr.plate = table.numbers("plate_height");
-  tr.bottom = table.numbers("layer_bottom");
-  if (tr.time.size() < 3) throw std::runtime_error(path + ": fewer than 3 samples");
-  return tr;
-}
 
 struct PaperValue {
   double td, tg, periods;  // t_d / T, t_g / T, drive periods between collisions
@@ -78,28 +47,28 @@ PaperValue paper_value(const std::string& panel) {
 }
 
 // The first sample time of the last `cycles` whole drive cycles (a cycle boundary).
-double segment_start(const Trace& tr, int cycles) {
+double segment_start(const LayerTrace& tr, int cycles) {
   const double eps = 1e-6;
-  const double last = std::floor(tr.time.back() / tr.T + eps);
-  const double first = std::ceil(tr.time.front() / tr.T - eps);
-  return std::max(first, last - cycles) * tr.T;
+  const double last = std::floor(tr.time.back() / tr.period + eps);
+  const double first = std::ceil(tr.time.front() / tr.period - eps);
+  return std::max(first, last - cycles) * tr.period;
 }
 
-void write_segment(const std::string& file, const std::string& panel, const Trace& tr, int cycles,
+void write_segment(const std::string& file, const std::string& panel, const LayerTrace& tr, int cycles,
                    const std::vector<LayerFlight>& flights) {
-  const double t0 = segment_start(tr, cycles), eps = 1e-6 * tr.T;
+  const double t0 = segment_start(tr, cycles), eps = 1e-6 * tr.period;
   std::ostringstream o;
   o << std::fixed;
   o.precision(6);
-  o << "# panel " << panel << ": the last " << cycles << " drive cycles of " << tr.path << "; T = " << tr.T
-    << " sqrt(D/g), A = " << tr.A << " D; time origin t0 = " << t0 << " sqrt(D/g) (a cycle boundary, plate at"
+  o << "# panel " << panel << ": the last " << cycles << " drive cycles of " << tr.path << "; T = " << tr.period
+    << " sqrt(D/g), A = " << tr.amplitude << " D; time origin t0 = " << t0 << " sqrt(D/g) (a cycle boundary, plate at"
     << " mid-stroke moving up)\n"
     << "# t_over_T time plate_height layer_bottom gap plate_over_A bottom_over_A\n";
   for (std::size_t i = 0; i < tr.time.size(); ++i) {
-    if (tr.time[i] < t0 - eps || tr.time[i] > t0 + cycles * tr.T + eps) continue;
-    const double u = (tr.time[i] - t0) / tr.T;
+    if (tr.time[i] < t0 - eps || tr.time[i] > t0 + cycles * tr.period + eps) continue;
+    const double u = (tr.time[i] - t0) / tr.period;
     o << (std::abs(u) < 5e-7 ? 0.0 : u) << ' ' << tr.time[i] << ' ' << tr.plate[i] << ' ' << tr.bottom[i] << ' '
-      << tr.bottom[i] - tr.plate[i] << ' ' << tr.plate[i] / tr.A << ' ' << tr.bottom[i] / tr.A << '\n';
+      << tr.bottom[i] - tr.plate[i] << ' ' << tr.plate[i] / tr.amplitude << ' ' << tr.bottom[i] / tr.amplitude << '\n';
   }
   write_text_atomically(file + "/trace_" + panel + ".dat", o.str());
 
@@ -111,9 +80,9 @@ void write_segment(const std::string& file, const std::string& panel, const Trac
     << "# collision_t_over_T collision_height apogee_t_over_T apogee_height next_collision_t_over_T"
        " next_collision_height td_over_T tg_over_T\n";
   for (const LayerFlight& fl : flights)
-    f << (fl.t_collision - t0) / tr.T << ' ' << fl.collision_height << ' ' << (fl.t_apogee - t0) / tr.T << ' '
-      << fl.apogee_height << ' ' << (fl.t_next_collision - t0) / tr.T << ' ' << fl.next_collision_height << ' '
-      << fl.t_d / tr.T << ' ' << fl.t_g / tr.T << '\n';
+    f << (fl.t_collision - t0) / tr.period << ' ' << fl.collision_height << ' ' << (fl.t_apogee - t0) / tr.period << ' '
+      << fl.apogee_height << ' ' << (fl.t_next_collision - t0) / tr.period << ' ' << fl.next_collision_height << ' '
+      << fl.t_d / tr.period << ' ' << fl.t_g / tr.period << '\n';
   write_text_atomically(file + "/flights_" + panel + ".dat", f.str());
 }
 
@@ -147,22 +116,22 @@ int main(int argc, char** argv) {
         continue;
       }
       ++found;
-      const Trace tr = read_trace(path);
+      const LayerTrace tr = read_layer_trace(path);
       const std::vector<LayerFlight> flights = layer_flights(tr.time, tr.bottom, tr.plate);
-      const FlightSummary s = summarize_flights(flights, tr.T);
+      const FlightSummary s = summarize_flights(flights, tr.period);
       const PaperValue pv = paper_value(panel);
-      const double gamma = 4.0 * pi * pi * tr.A / (tr.T * tr.T) / gravity;
-      const double cycles = (tr.time.back() - tr.time.front()) / tr.T;
+      const double gamma = tr.gamma();
+      const double cycles = (tr.time.back() - tr.time.front()) / tr.period;
       const bool any = s.flights > 0;
       // The layer lands over several samples, so the contact gap is a definition
       // (model/observe/layer_flight.hpp): t_d / T at 0.01 D and 0.1 D bracket the choice.
       const auto td_at = [&](double delta) {
         const LayerFlightRule rule{delta, kLayerFlightGapD};
-        const FlightSummary a = summarize_flights(layer_flights(tr.time, tr.bottom, tr.plate, rule), tr.T);
+        const FlightSummary a = summarize_flights(layer_flights(tr.time, tr.bottom, tr.plate, rule), tr.period);
         return a.flights > 0 ? fixed(a.td_mean, 5) : std::string();
       };
       const auto val = [&](double v) { return any ? fixed(v, 5) : std::string(); };
-      csv << panel << ',' << fixed(gamma, 4) << ',' << tr.T << ',' << tr.A << ',' << fixed(cycles, 3) << ','
+      csv << panel << ',' << fixed(gamma, 4) << ',' << tr.period << ',' << tr.amplitude << ',' << fixed(cycles, 3) << ','
           << s.flights << ',' << val(s.td_mean) << ',' << val(s.td_std) << ',' << val(s.tg_mean) << ','
           << val(s.tg_std) << ',' << val(s.periods_between_collisions) << ',' << pv.td << ',' << pv.tg << ','
           << pv.periods << ',' << val(s.td_mean - pv.td) << ',' << val(s.tg_mean - pv.tg) << ',' << td_at(0.01) << ','

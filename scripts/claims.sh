@@ -13,3 +13,14 @@ sweep_claim_rows() {
 sweep_claims() {
   sweep_claim_rows "$1" | cut -d: -f1
 }
+
+# derived_claim_rows FILE: CLAIM:TARGET of each claim judged from other claims'
+# points (an empty sweep), in the registry's order; its driver takes --root.
+derived_claim_rows() {
+  awk -F, '$1 ~ /^[a-z0-9_]+$/ && $1 != "claim" && $3 == "" { print $1 ":" $2 }' "$1"
+}
+
+# derived_claims FILE: the same claims, by name alone.
+derived_claims() {
+  derived_claim_rows "$1" | cut -d: -f1
+}

@@ -51,7 +51,7 @@ endforeach()
 # The claim drivers that tests run end to end through their command line, in
 # the folder that holds them all.
 target_compile_definitions(test_sweep PRIVATE GRANULAR_DRIVER_DIR="$<TARGET_FILE_DIR:fig2>")
-add_dependencies(test_sweep ${GRANULAR_SWEEP_CLAIMS})
+add_dependencies(test_sweep ${GRANULAR_SWEEP_CLAIMS} ${GRANULAR_DERIVED_CLAIMS})
 
 # The tests of the granular runner's command line start the executable itself,
 # named here, and need it built first.
@@ -66,7 +66,8 @@ set_tests_properties(citation_version PROPERTIES LABELS "fast;sanitize")
 # make verify recomputes every summary, verdict and the report from the
 # committed data with these drivers; the test checks that it passes the
 # committed tree and fails on a changed verdict and a changed report.
-set(verify_drivers fig1 fig4 cost_error one_ball ${GRANULAR_SWEEP_CLAIMS} report same_result paper_tex fss)
+set(verify_drivers fig1 fig4 cost_error one_ball ${GRANULAR_SWEEP_CLAIMS} ${GRANULAR_DERIVED_CLAIMS} report same_result
+    paper_tex)
 add_dependencies(all_tests ${verify_drivers})
 add_test(NAME verify_detects_a_changed_result
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

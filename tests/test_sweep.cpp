@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "model/io/csv_table.hpp"
+#include "model/run/point.hpp"
 #include "model/observe/broken_line_fit.hpp"
 #include "model/run/ramps.hpp"
 #include "model/run/sweep.hpp"
@@ -272,6 +273,15 @@ TEST_P(QuickPreset, RunsEveryListedPointAndWritesItsVerdict) {
   ASSERT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
   const CsvTable t = CsvTable::read(out.str("quick/" + claim + "/summary.csv"));
   EXPECT_EQ(t.rows(), points);
+  // Each point's layer trace, its last kLayerTraceCycles cycles as Figure 1's.
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const granular::LayerTrace trace =
+        granular::read_layer_trace(out.str("quick/" + claim + "/points/" + t.cell(r, "point") + ".trace.csv"));
+    const double cycles = (trace.time.back() - trace.time.front()) / trace.period;
+    EXPECT_NEAR(cycles, static_cast<double>(std::min<std::int64_t>(granular::kLayerTraceCycles,
+                                                                   static_cast<std::int64_t>(t.number(r, "cycles")))),
+                1.0) << t.cell(r, "point");
+  }
   // A well-formed table, as the report and the paper read it (a statement with
   // an unquoted comma in it once was not).
   const CsvTable verdict = CsvTable::read(out.str("quick/" + claim + "/verdict.csv"));
@@ -515,4 +525,76 @@ TEST(Sweep, AContinuationRefusesAnotherLayerAndATimeOffTheDrivePeriod) {
   bigger.box = 9.0;
   EXPECT_THROW(write_continuation(cp, bigger, dir.str("x/checkpoint.h5")), std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(dir.str("x/checkpoint.h5")));
+}
+
+// gamma_c2 on hand-made traces: a layer bottom in ballistic flights of 2T
+// centred on the plate's phase 3/4 + offset (the collisions fall on samples, so
+// the rule of model/observe/layer_flight.hpp finds each apogee exactly), at two
+// Gammas whose offsets are -3/64 and +3/64 cycles: the marginal Gamma lies
+// midway and its height is the mean of the two heights; two offsets of one sign
+// decide nothing.
+void write_f4_trace(const std::string& path, double gamma, double offset) {
+  constexpr int S = 64;
+  const double T = 4.0, A = gamma * T * T / (4.0 * M_PI * M_PI), w = 2.0 * M_PI / T;
+  const double apogee_phase = 0.75 + offset;
+  const double apogee_bottom = A * std::sin(2.0 * M_PI * apogee_phase) + 0.5 * T * T;  // falls g T^2/2 in T
+  std::ostringstream o;
+  o.precision(12);
+  o << "# drive period T = " << T << " sqrt(D/g), amplitude A = " << A << " D; hand-made\n"
+    << "sample,time,phase_over_T,plate_height,plate_velocity,layer_bottom,layer_mean,plate_contacts\n";
+  for (int i = 0; i <= 8 * S; ++i) {
+    const double t = i * T / S;
+    // The flight about the apogee at (2k + 1 + apogee_phase) T nearest to t.
+    const double k = std::round((t / T - 1.0 - apogee_phase) / 2.0);
+    const double ta = (2.0 * k + 1.0 + apogee_phase) * T;
+    const double bottom = apogee_bottom - 0.5 * (t - ta) * (t - ta);
+    o << i << ',' << t << ',' << static_cast<double>(i % S) / S << ',' << A * std::sin(w * t) << ','
+      << A * w * std::cos(w * t) << ',' << bottom << ',' << bottom + 3.0 << ",0\n";
+  }
+  write(path, o.str());
+}
+
+std::string gamma_c2_verdict(double offset_low, double offset_high) {
+  TempFolder root;
+  std::filesystem::create_directories(root.path() / "fig1");
+  write(root.str("fig1/summary.csv"), "panel,pattern,wall_s\nlow,flat,3600\nhigh,stripes,3600\n");
+  write_f4_trace(root.str("fig1/panel_low.trace.csv"), 5.5, offset_low);
+  write_f4_trace(root.str("fig1/panel_high.trace.csv"), 6.1, offset_high);
+  const std::string run = driver("gamma_c2") + " --root " + root.str() + " > " + root.str("log") + " 2>&1";
+  EXPECT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(root.str("log"));
+  return granular::testing::read_text(root.str("gamma_c2/verdict.csv"));
+}
+
+CsvTable verdict_table(const std::string& text) {
+  TempFolder dir;
+  write(dir.str("verdict.csv"), text);
+  return CsvTable::read(dir.str("verdict.csv"));
+}
+
+TEST(GammaC2, FindsTheMarginalTrajectoryBetweenTwoGammas) {
+  const double shift = 3.0 / 64.0;
+  const std::string verdict = gamma_c2_verdict(-shift, shift);
+  const CsvTable t = verdict_table(verdict);
+  ASSERT_GE(t.rows(), 3u) << verdict;
+  EXPECT_NEAR(std::stod(t.cell(0, "ours")), 5.8, 1e-3) << verdict;  // midway, to the table's 3 decimals
+  EXPECT_EQ(t.cell(0, "uncertainty"), "0.000");                     // identical flights
+  const auto height = [](double gamma, double offset) {
+    const double T = 4.0, A = gamma * T * T / (4.0 * M_PI * M_PI);
+    return std::sin(2.0 * M_PI * (0.75 + offset)) + 0.5 * T * T / A + 1.0;
+  };
+  const double h = 0.5 * (height(5.5, -shift) + height(6.1, shift));
+  EXPECT_NEAR(std::stod(t.cell(1, "ours")), h, 1e-3) << verdict;
+  EXPECT_NEAR(std::stod(t.cell(2, "ours")), 4.0 * M_PI * M_PI / (2.0 * h), 1e-3) << verdict;
+  // The patterned run is judged on t_d = t_g.
+  EXPECT_NE(verdict.find("t_d = t_g in the f/4 patterns: panel high; Gamma = 6.10; stripes"), std::string::npos)
+      << verdict;
+}
+
+TEST(GammaC2, AnOffsetOfOneSignDecidesNothing) {
+  const std::string verdict = gamma_c2_verdict(-3.0 / 64.0, -1.0 / 64.0);
+  const CsvTable t = verdict_table(verdict);
+  ASSERT_GE(t.rows(), 3u) << verdict;
+  EXPECT_NE(t.cell(0, "ours").find("no sign change"), std::string::npos) << verdict;
+  EXPECT_NE(t.cell(0, "ours").find("nearest at Gamma = 6.10"), std::string::npos) << verdict;
+  for (std::size_t r = 0; r < 3; ++r) EXPECT_EQ(t.cell(r, "verdict"), "not yet decided") << verdict;
 }

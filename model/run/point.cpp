@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -213,6 +214,39 @@ std::string layer_trace_csv(const Scene& scene, const LayerRecord& record, std::
        << '\n';
   }
   return tr.str();
+}
+
+namespace {
+
+// The positive number after `key` in a trace's first line.
+double number_after(const std::string& line, const std::string& key, const std::string& path) {
+  const auto at = line.find(key);
+  if (at == std::string::npos) throw std::runtime_error(path + ": first line names no '" + key + "'");
+  const char* begin = line.c_str() + at + key.size();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (end == begin || !std::isfinite(v) || v <= 0.0)
+    throw std::runtime_error(path + ": no positive number after '" + key + "'");
+  return v;
+}
+
+}  // namespace
+
+double LayerTrace::gamma() const { return 4.0 * pi * pi * amplitude / (period * period) / gravity; }
+
+LayerTrace read_layer_trace(const std::string& path) {
+  const CsvTable table = CsvTable::read(path);
+  if (table.comments().empty()) throw std::runtime_error(path + ": no comment line");
+  LayerTrace tr;
+  tr.path = path;
+  tr.period = number_after(table.comments().front(), "T = ", path);
+  tr.amplitude = number_after(table.comments().front(), "A = ", path);
+  tr.time = table.numbers("time");
+  tr.phase = table.numbers("phase_over_T");
+  tr.plate = table.numbers("plate_height");
+  tr.bottom = table.numbers("layer_bottom");
+  if (tr.time.size() < 3) throw std::runtime_error(path + ": fewer than 3 samples");
+  return tr;
 }
 
 double window_wavelength_spread(const std::vector<CycleState>& states, const WindowSummary& w) {

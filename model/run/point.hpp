@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "model/observe/layer_record.hpp"
 #include "model/observe/settling.hpp"
@@ -90,8 +91,21 @@ void write_fields_at_phase(const std::string& path, const std::string& label, co
 // The states back from such a file (to six digits, as written), for judging a
 // committed history by the settle rule without its checkpoint.
 [[nodiscard]] std::vector<CycleState> read_cycle_states_csv(const std::string& path);
-// The plate and the layer bottom at every sample of the last `cycles` cycles (Figure 4).
+// The plate and the layer bottom at every sample of the last `cycles` cycles
+// (Figure 4, the flights of experiments/gamma_c2): every point writes its last
+// kLayerTraceCycles, which hold four flights of an f/4 layer.
+inline constexpr std::int64_t kLayerTraceCycles = 8;
 [[nodiscard]] std::string layer_trace_csv(const Scene& scene, const LayerRecord& record, std::int64_t cycles);
+// Such a file read back: the drive period and amplitude of its first line and
+// its columns. Throws std::runtime_error naming the file if the first line
+// lacks either number or fewer than 3 samples follow.
+struct LayerTrace {
+  std::string path;
+  double period = 0.0, amplitude = 0.0;  // T, sqrt(D/g); A, D
+  std::vector<double> time, phase, plate, bottom;  // sqrt(D/g); the plate's phase t/T mod 1; D; D
+  [[nodiscard]] double gamma() const;  // 4 pi^2 A / (g T^2)
+};
+[[nodiscard]] LayerTrace read_layer_trace(const std::string& path);
 // The standard deviation of the per-cycle wavelength over the verdict's window (D; 0 for one cycle).
 [[nodiscard]] double window_wavelength_spread(const std::vector<CycleState>& states, const WindowSummary& w);
 // Appends "date | what | commit | machine" to a provenance file.

@@ -267,7 +267,7 @@ std::size_t find_point(const Sweep& sweep, const std::string& name_or_index) {
 PointPaths point_paths(const Sweep& sweep, const SweepPoint& point) {
   const std::string stem = sweep.out_dir + "/points/" + point.name;
   return {sweep.out_dir + "/runs/" + point.name, stem + ".row.csv", stem + ".states.csv", stem + ".h5",
-          stem + ".provenance"};
+          stem + ".trace.csv", stem + ".provenance"};
 }
 
 bool point_recorded(const Sweep& sweep, const SweepPoint& point) {
@@ -305,6 +305,7 @@ int run_sweep_point(const Sweep& sweep, std::size_t index, bool simulate, const 
   const Scene& scene = pt.scene;
   const std::vector<CycleState> states = cycle_states(run.record, scene.particles);
   write_text_atomically(paths.states, cycle_states_csv(states));
+  write_text_atomically(paths.trace, layer_trace_csv(scene, run.record, kLayerTraceCycles));
   const WindowSummary& w = run.verdict.last;
   const std::int64_t phase = states.empty() ? 0 : strongest_phase(run.record, w.first_cycle, w.cycles);
   write_fields_at_phase(paths.fields, pt.name, scene, run.record, phase);

@@ -67,7 +67,7 @@ struct Sweep {
 [[nodiscard]] std::size_t find_point(const Sweep& sweep, const std::string& name_or_index);
 
 struct PointPaths {
-  std::string folder, row, states, fields, provenance;
+  std::string folder, row, states, fields, trace, provenance;
 };
 [[nodiscard]] PointPaths point_paths(const Sweep& sweep, const SweepPoint& point);
 

@@ -1,0 +1,271 @@
+// gamma_c2: the f/4 marginal trajectory in the full simulation (Bizon et al.
+// 1998, "Transitions"): "the marginal trajectory in this case is one in which
+// the layer bottom's apogee occurs when the plate is at its lowest point ...
+// Simulation shows that for this trajectory, the bottom of the layer reaches a
+// height of about 3.4A, so that 3.4A = gT^2/2, or Gamma_c2 = (2 pi)^2/6.8 ~
+// 5.81". No runs of its own: it reads the layer traces (the last 8 cycles of
+// each run) of the Figure 1 traced (ROOT/fig1/panel_*.trace.csv) and of the
+// points of the panel (f) and phase-diagram sweeps (ROOT/CLAIM/points/
+// NAME.trace.csv), and keeps those whose layer lands every other cycle, the
+// f/4 states (traced (e), (f) and (g); (h), at Gamma = 7, alternates two
+// flights of unequal height and so lands every cycle). The one-ball model's version of the same trajectory is in
+// data/one_ball; the simulated onset of the f/4 patterns is the phase
+// diagram's (experiments/phase_diagram.cpp).
+//
+// For every flight of the layer bottom (model/observe/layer_flight.hpp):
+//   offset  the plate's phase at the apogee less 3/4, its lowest point
+//           (z_p = A sin 2 pi t/T), wrapped to [-1/2, 1/2) cycles: negative
+//           when the apogee comes before the plate's lowest point;
+//   height  the apogee above the plate's lowest position, (b_a + A) / A.
+// Per Gamma (the traced at one Gamma pooled): the means and their standard
+// errors. The marginal trajectory lies where the mean offset changes sign
+// between two Gammas adjacent in the list, linear in Gamma between them;
+// its Gamma, its height h and (2 pi)^2 / (2 h/A), the paper's own step, are
+// judged against 5.81, 3.4 A and 5.81. Tolerance 5 % of the paper's value, as
+// for the one-ball model (experiments/one_ball.cpp says why). The uncertainty
+// is the standard errors carried through the interpolation; the straight line
+// between two traced 0.2 to 0.8 apart in Gamma is an assumption besides.
+//
+// The mechanism, for f/4 as for f/2 ("the behavior is the same as that of
+// their f/2 counterparts"): t_d > t_g in the flat f/4 layer (by more than
+// twice its standard error), and t_d = t_g within 0.1 T (5 % of the 2T
+// between collisions) in the f/4 squares, stripes and hexagons; the traced'
+// classes are their summaries' (ROOT/fig1/summary.csv, ROOT/CLAIM/summary.csv).
+//
+//   gamma_c2 [--root data]
+// Writes ROOT/gamma_c2/summary.csv (one row per run) and ROOT/gamma_c2/verdict.csv.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "model/engine/units.hpp"
+#include "model/io/atomic_file.hpp"
+#include "model/io/csv_table.hpp"
+#include "model/observe/layer_flight.hpp"
+#include "model/run/point.hpp"
+
+using namespace granular;
+
+namespace {
+
+const double kPaperGammaC2 = 4.0 * pi * pi / 6.8;
+constexpr double kPaperHeight = 3.4;        // A
+constexpr double kTolerance = 0.05;         // of the paper's value
+constexpr double kCenteredWithin = 0.1;     // T, |t_d - t_g| in the f/4 patterns
+constexpr double kF4Periods = 2.0;          // drive periods between collisions
+constexpr double kPeriodsWithin = 0.25;     // a trace is f/4 if its mean is this near 2
+
+// Mean and standard error of the mean (0 for one value).
+struct Estimate {
+  double mean = 0.0, error = 0.0;
+  std::size_t n = 0;
+};
+
+Estimate estimate(const std::vector<double>& x) {
+  Estimate e;
+  e.n = x.size();
+  if (x.empty()) return e;
+  for (const double v : x) e.mean += v;
+  e.mean /= static_cast<double>(x.size());
+  if (x.size() < 2) return e;
+  double ss = 0.0;
+  for (const double v : x) ss += (v - e.mean) * (v - e.mean);
+  e.error = std::sqrt(ss / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()));
+  return e;
+}
+
+// The plate's phase (t/T mod 1) at time t, from the nearest sample at or before it.
+double plate_phase_at(const LayerTrace& tr, double t) {
+  const auto it = std::upper_bound(tr.time.begin(), tr.time.end(), t);
+  const std::size_t m = it == tr.time.begin() ? 0 : static_cast<std::size_t>(it - tr.time.begin()) - 1;
+  const double phase = tr.phase[m] + (t - tr.time[m]) / tr.period;
+  return phase - std::floor(phase);
+}
+
+// The flights of one Gamma: offsets and heights, one per flight.
+struct Flights {
+  std::vector<double> offset, height;
+};
+
+struct TracedRun {
+  std::string name, pattern;
+  double gamma = 0.0, core_hours = 0.0, periods = 0.0;
+  Estimate offset, height, td, tg, td_minus_tg;
+};
+
+bool patterned(const std::string& c) { return c == "squares" || c == "stripes" || c == "hexagons"; }
+
+// The runs of one summary whose layer trace lands every other cycle, by Gamma.
+struct Source {
+  std::string summary, name_column, trace_prefix, label;  // label: how its runs are named in the tables
+};
+
+void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, std::map<double, Flights>& by_gamma) {
+  if (!std::filesystem::exists(source.summary)) return;
+  const CsvTable runs = CsvTable::read(source.summary);
+  for (std::size_t r = 0; r < runs.rows(); ++r) {
+    TracedRun p;
+    const std::string name = runs.cell(r, source.name_column);
+    const std::string path = source.trace_prefix + name + ".trace.csv";
+    p.name = source.label + name;
+    if (!std::filesystem::exists(path)) continue;
+    const LayerTrace tr = read_layer_trace(path);
+    const std::vector<LayerFlight> flights = layer_flights(tr.time, tr.bottom, tr.plate);
+    const FlightSummary s = summarize_flights(flights, tr.period);
+    if (s.flights == 0 || std::abs(s.periods_between_collisions - kF4Periods) > kPeriodsWithin) continue;
+    p.pattern = runs.cell(r, "pattern");
+    p.gamma = std::round(tr.gamma() * 1e4) / 1e4;
+    p.core_hours = runs.has("core_hours") ? runs.number(r, "core_hours") : runs.number(r, "wall_s") / 3600.0;
+    p.periods = s.periods_between_collisions;
+    std::vector<double> offset, height, td, tg, d;
+    for (const LayerFlight& f : flights) {
+      const double u = plate_phase_at(tr, f.t_apogee) - 0.75;
+      offset.push_back(u - std::floor(u + 0.5));
+      height.push_back(f.apogee_height / tr.amplitude + 1.0);
+      td.push_back(f.t_d / tr.period);
+      tg.push_back(f.t_g / tr.period);
+      d.push_back((f.t_d - f.t_g) / tr.period);
+    }
+    p.offset = estimate(offset), p.height = estimate(height), p.td = estimate(td), p.tg = estimate(tg);
+    p.td_minus_tg = estimate(d);
+    Flights& g = by_gamma[p.gamma];
+    g.offset.insert(g.offset.end(), offset.begin(), offset.end());
+    g.height.insert(g.height.end(), height.begin(), height.end());
+    traced.push_back(p);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gamma_c2: the f/4 marginal trajectory from the recorded runs' layer traces"};
+  std::string root = "data";
+  app.add_option("--root", root, "the data tree");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    // Every recorded run with a layer trace: the Figure 1 traced, and the
+    // points of the sweeps that reach the f/4 states (model/run/sweep.cpp
+    // writes their traces).
+    const std::vector<Source> sources = {{root + "/fig1/summary.csv", "panel", root + "/fig1/panel_", "panel "},
+                                         {root + "/panel_f/summary.csv", "point", root + "/panel_f/points/", "panel_f "},
+                                         {root + "/phase_diagram/summary.csv", "point", root + "/phase_diagram/points/", "phase_diagram "}};
+    std::vector<TracedRun> traced;
+    std::map<double, Flights> by_gamma;
+    for (const Source& source : sources) add_f4_runs(source, traced, by_gamma);
+    if (traced.empty()) throw std::runtime_error("no layer trace under " + root + " lands every other cycle");
+    std::sort(traced.begin(), traced.end(), [](const TracedRun& a, const TracedRun& b) { return a.gamma < b.gamma; });
+
+    std::ostringstream used;
+    used << "# the recorded runs whose layer lands every other cycle (experiments/gamma_c2.cpp): Gamma "
+            "dimensionless; offset, the plate's phase at the layer bottom's apogee less 3/4 (its lowest point), "
+            "in drive cycles; height, the apogee above the plate's lowest position, in A; t_d, t_g in T; "
+            "mean and standard error over the trace's flights; cost in core-hours\n"
+         << "run,gamma,pattern,flights,periods_between_collisions,offset,offset_error,height,height_error,"
+            "td_over_T,tg_over_T,td_minus_tg,td_minus_tg_error,core_hours\n";
+    double core_hours = 0.0;
+    std::printf("%-16s %6s %-10s %7s %16s %16s %8s %8s\n", "run", "Gamma", "class", "flights", "apogee offset",
+                "height (A)", "t_d/T", "t_g/T");
+    for (const TracedRun& p : traced) {
+      core_hours += p.core_hours;
+      used << p.name << ',' << fixed(p.gamma, 4) << ',' << p.pattern << ',' << p.offset.n << ','
+           << fixed(p.periods, 4) << ',' << fixed(p.offset.mean, 5) << ',' << fixed(p.offset.error, 5) << ','
+           << fixed(p.height.mean, 4) << ',' << fixed(p.height.error, 4) << ',' << fixed(p.td.mean, 5) << ','
+           << fixed(p.tg.mean, 5) << ',' << fixed(p.td_minus_tg.mean, 5) << ',' << fixed(p.td_minus_tg.error, 5)
+           << ',' << number_or_empty(p.core_hours) << '\n';
+      std::printf("%-16s %6.3f %-10s %7zu %+8.4f+-%.4f %8.3f+-%.3f %8.4f %8.4f\n", p.name.c_str(), p.gamma,
+                  p.pattern.c_str(), p.offset.n, p.offset.mean, p.offset.error, p.height.mean, p.height.error,
+                  p.td.mean, p.tg.mean);
+    }
+    std::filesystem::create_directories(root + "/gamma_c2");
+    write_text_atomically(root + "/gamma_c2/summary.csv", used.str());
+
+    // The sign change of the pooled offset, lowest Gamma first.
+    std::vector<std::pair<double, Flights>> gammas(by_gamma.begin(), by_gamma.end());
+    std::ostringstream v;
+    v << "# the f/4 marginal trajectory in the simulation (experiments/gamma_c2.cpp): Gamma dimensionless, heights "
+         "in A; tolerance 5 % of the paper's value; cost in core-hours (the Figure 1 runs whose traces it reads)\n"
+      << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
+    const auto row = [&](const std::string& statement, double paper, const std::string& ours,
+                         const std::string& uncertainty, const std::string& tolerance, const std::string& verdict) {
+      v << statement << ',' << fixed(paper, 4) << ',' << ours << ',' << uncertainty << ',' << tolerance << ','
+        << verdict << ',' << core_hours << '\n';
+      std::printf("%-58s paper %.3f, ours %s +- %s (tolerance %s): %s\n", statement.c_str(), paper, ours.c_str(),
+                  uncertainty.c_str(), tolerance.c_str(), verdict.c_str());
+    };
+    const auto judge = [](double ours, double paper) {
+      return std::abs(ours - paper) <= kTolerance * paper ? "agrees" : "differs";
+    };
+    bool bracketed = false;
+    for (std::size_t i = 0; i + 1 < gammas.size() && !bracketed; ++i) {
+      const Estimate o1 = estimate(gammas[i].second.offset), o2 = estimate(gammas[i + 1].second.offset);
+      if (!(o1.mean < 0.0 && o2.mean >= 0.0) && !(o1.mean > 0.0 && o2.mean <= 0.0)) continue;
+      bracketed = true;
+      const double g1 = gammas[i].first, g2 = gammas[i + 1].first, dg = g2 - g1, den = o1.mean - o2.mean;
+      const double w = o1.mean / den;  // 0 at g1, 1 at g2
+      const double gamma = g1 + w * dg;
+      const double d1 = dg * -o2.mean / (den * den), d2 = dg * o1.mean / (den * den);
+      const double gamma_error = std::hypot(d1 * o1.error, d2 * o2.error);
+      const Estimate h1 = estimate(gammas[i].second.height), h2 = estimate(gammas[i + 1].second.height);
+      const double h = h1.mean + w * (h2.mean - h1.mean);
+      const double h_error =
+          std::sqrt(std::pow((1.0 - w) * h1.error, 2) + std::pow(w * h2.error, 2) +
+                    std::pow((h2.mean - h1.mean) * gamma_error / dg, 2));
+      const double derived = 4.0 * pi * pi / (2.0 * h), derived_error = derived * h_error / h;
+      const std::string between = "between Gamma = " + fixed(g1, 2) + " and " + fixed(g2, 2);
+      row("the marginal Gamma (apogee at the plate's lowest point) " + between, kPaperGammaC2, fixed(gamma, 3),
+          fixed(gamma_error, 3), fixed(kTolerance * kPaperGammaC2, 3), judge(gamma, kPaperGammaC2));
+      row("the bottom's apogee height there (A)", kPaperHeight, fixed(h, 3), fixed(h_error, 3),
+          fixed(kTolerance * kPaperHeight, 3), judge(h, kPaperHeight));
+      row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height", kPaperGammaC2, fixed(derived, 3), fixed(derived_error, 3),
+          fixed(kTolerance * kPaperGammaC2, 3), judge(derived, kPaperGammaC2));
+    }
+    if (!bracketed) {
+      // The nearest approach: the Gamma whose mean offset is smallest in size.
+      std::size_t nearest = 0;
+      double lowest = 0.5, highest = -0.5;
+      for (std::size_t i = 0; i < gammas.size(); ++i) {
+        const double o = estimate(gammas[i].second.offset).mean;
+        lowest = std::min(lowest, o), highest = std::max(highest, o);
+        if (std::abs(o) < std::abs(estimate(gammas[nearest].second.offset).mean)) nearest = i;
+      }
+      const Estimate h = estimate(gammas[nearest].second.height);
+      const std::string ours = "no sign change: offset " + fixed(lowest, 3) + " to " + fixed(highest, 3) +
+                               " cycles over Gamma = " + fixed(gammas.front().first, 2) + " to " +
+                               fixed(gammas.back().first, 2) + "; nearest at Gamma = " +
+                               fixed(gammas[nearest].first, 2);
+      row("the marginal Gamma (apogee at the plate's lowest point)", kPaperGammaC2, ours, "",
+          fixed(kTolerance * kPaperGammaC2, 3), "not yet decided");
+      row("the bottom's apogee height there (A)", kPaperHeight,
+          "at the nearest: " + fixed(h.mean, 3), fixed(h.error, 3), fixed(kTolerance * kPaperHeight, 3),
+          "not yet decided");
+      row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height", kPaperGammaC2,
+          "at the nearest: " + fixed(4.0 * pi * pi / (2.0 * h.mean), 3), "", fixed(kTolerance * kPaperGammaC2, 3),
+          "not yet decided");
+    }
+    // The mechanism: flat layers decay longer than they grow; patterns centre the apogee.
+    for (const TracedRun& p : traced) {
+      const std::string where = p.name + "; Gamma = " + fixed(p.gamma, 2) + "; " + p.pattern;
+      if (p.pattern == "flat")
+        v << "t_d > t_g in the flat f/4 layer: " << where << ",yes,t_d - t_g = " << fixed(p.td_minus_tg.mean, 4)
+          << " T," << fixed(p.td_minus_tg.error, 4) << ",above twice its error,"
+          << (p.td_minus_tg.mean > 2.0 * p.td_minus_tg.error ? "agrees" : "differs") << ',' << p.core_hours << '\n';
+      else if (patterned(p.pattern))
+        v << "t_d = t_g in the f/4 patterns: " << where << ",yes,t_d - t_g = " << fixed(p.td_minus_tg.mean, 4)
+          << " T," << fixed(p.td_minus_tg.error, 4) << ',' << fixed(kCenteredWithin, 2) << " T,"
+          << (std::abs(p.td_minus_tg.mean) <= kCenteredWithin ? "agrees" : "differs") << ',' << p.core_hours
+          << '\n';
+    }
+    write_text_atomically(root + "/gamma_c2/verdict.csv", v.str());
+    std::printf("%s/gamma_c2/verdict.csv written (%zu runs at %zu Gammas)\n", root.c_str(), traced.size(),
+                gammas.size());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gamma_c2: %s\n", e.what());
+    return 2;
+  }
+}
