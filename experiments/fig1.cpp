@@ -7,9 +7,10 @@
 //   fig1 analyse PANEL [--preset ...]       its outputs from the latest checkpoint, without running
 //   fig1 spectrum PANEL [--preset ...]      the spectrum of its latest fields (panel_PANEL.h5)
 //   fig1 table [--preset paper|quick|shallow]       summary.csv from the panels done
-//   fig1 settle PANEL [--preset ...]        the settle rule of this build on the panel's committed
-//                                           history (panel_PANEL.states.csv): the first cycle it
-//                                           holds, and its verdict on the whole history
+//   fig1 settle PANEL [--preset ...] [--rewrite]   the settle rule of this build on the panel's
+//                                           committed history (panel_PANEL.states.csv): the first
+//                                           chunk's end where it holds, and its verdict on the whole
+//                                           history (--rewrite: the row's class share, where alone changed)
 //
 // --root R (every command): the data tree, data by default (the committed
 // results); make all runs into a tree of its own (Makefile, OUT).
@@ -326,13 +327,15 @@ int spectrum(const std::string& panel, const Preset& p) {
 }
 
 // The classifier and settle rule of this build applied to a panel's recorded
-// history, cycle by cycle, as the run would have applied them, so that a change of the rule can be
-// judged on the committed runs without their checkpoints; and the classes of
-// the last window's even and odd cycles apart (a layer that flies every two
-// cycles, the f/4 waves, passes through the flat state at a fixed phase in
-// every other cycle, so its two parities need not classify alike).
-int settle(const std::string& scene_panel, const std::string& name, const Preset& p) {
-  std::vector<CycleState> states = read_cycle_states_csv(p.out_dir + "/panel_" + name + ".states.csv");
+// history as the run applies them (at every chunk of chunk_cycles cycles), so
+// that a change of the rule can be judged on the committed runs without their
+// checkpoints. With rewrite, a row whose verdict at its own end (settled or
+// not, and the class) stays and whose class share alone changes is rewritten
+// with this rule's share, and its provenance says so.
+int settle(const std::string& scene_panel, const std::string& name, const Preset& p, bool rewrite,
+           const std::string& command) {
+  const std::string stem = p.out_dir + "/panel_" + name;
+  std::vector<CycleState> states = read_cycle_states_csv(stem + ".states.csv");
   // Each cycle classified by this build (classify_cycle), not as recorded.
   const Scene scene = load_scene(join(p.config_dir, "scene_" + scene_panel + ".toml"));
   const int n = static_cast<int>(std::lround(scene.box));
@@ -340,28 +343,36 @@ int settle(const std::string& scene_panel, const std::string& name, const Preset
   const std::span<const CycleState> all(states);
   std::printf("panel %s: %zu cycles recorded\n", name.c_str(), states.size());
   bool found = false;
-  for (std::size_t k = 1; k <= states.size() && !found; ++k) {
+  for (std::size_t k = chunk_cycles; k <= states.size() && !found; k += chunk_cycles) {
     const SettleVerdict v = assess_settling(all.first(k), p.settle);
     if (!v.settled) continue;
     found = true;
     std::printf("  first settled after %zu cycles: %s, %.0f %% of the last window\n", k,
                 std::string(to_string(v.last.pattern_class)).c_str(), 100.0 * v.last.class_share);
   }
-  if (!found) std::printf("  never settled\n");
+  if (!found) std::printf("  never settled at a chunk's end\n");
   const SettleVerdict end = assess_settling(all, p.settle);
   std::printf("  after all %zu cycles: %s (%s, %.0f %% of the last window, flight %s)\n", states.size(),
               end.reason.c_str(), std::string(to_string(end.last.pattern_class)).c_str(),
               100.0 * end.last.class_share, std::string(to_string(end.last.layer_flight)).c_str());
-  const auto first = static_cast<std::size_t>(end.last.first_cycle - states.front().cycle);
-  for (const int parity : {0, 1}) {
-    std::vector<CycleState> of_parity;
-    for (std::size_t i = first; i < states.size(); ++i)
-      if (states[i].cycle % 2 == parity) of_parity.push_back(states[i]);
-    if (of_parity.empty()) continue;
-    const WindowSummary w = summarize_window(of_parity, 0, of_parity.size());
-    std::printf("  its %s cycles: %s, %.0f %% of %zu\n", parity ? "odd" : "even",
-                std::string(to_string(w.pattern_class)).c_str(), 100.0 * w.class_share, of_parity.size());
+  if (!rewrite) return 0;
+  const CsvTable row = CsvTable::read(stem + ".row.csv");
+  const bool same_verdict = (row.cell(0, "settled") == "yes") == end.settled &&
+                            row.cell(0, "pattern") == to_string(end.last.pattern_class) &&
+                            row.number(0, "cycles") == static_cast<double>(states.size());
+  if (!same_verdict) {
+    std::printf("  not rewritten: the row's verdict (%s, settled %s) is not this rule's at its end\n",
+                row.cell(0, "pattern").c_str(), row.cell(0, "settled").c_str());
+    return 3;
   }
+  const std::string share = number_or_empty(end.last.class_share);
+  if (share == row.cell(0, "class_share")) return 0;
+  CsvRow updated;
+  for (const std::string& column : row.header()) updated.add(column, column == "class_share" ? share : row.cell(0, column));
+  write_text_atomically(stem + ".row.csv", updated.header() + "\n" + updated.line() + "\n");
+  append_provenance(stem + ".provenance", "class_share " + row.cell(0, "class_share") + " -> " + share +
+                                              " from its committed states (" + command + "); every other cell unchanged");
+  std::printf("  row rewritten: class share %s -> %s\n", row.cell(0, "class_share").c_str(), share.c_str());
   return 0;
 }
 
@@ -391,6 +402,9 @@ int main(int argc, char** argv) {
   add_panel_options(spectrum_cmd);
   auto* settle_cmd = app.add_subcommand("settle", "this build's settle rule on one panel's recorded history");
   add_panel_options(settle_cmd);
+  bool rewrite = false;
+  settle_cmd->add_flag("--rewrite", rewrite,
+                       "rewrite the row's class share where this rule changes it alone, from its committed states");
   auto* table_cmd = app.add_subcommand("table", "write summary.csv from the panels run so far");
   table_cmd->add_option("--preset", preset_name, "paper, quick or shallow")->check(CLI::IsMember({"paper", "quick", "shallow"}));
   table_cmd->add_option("--root", root, "the data tree (default data)");
@@ -400,9 +414,9 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(p.out_dir);
     if (*table_cmd) return table(p);
     if (*spectrum_cmd) return spectrum(run_name(panel, seed), p);
-    if (*settle_cmd) return settle(panel, run_name(panel, seed), p);
     std::string command = "fig1";
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+    if (*settle_cmd) return settle(panel, run_name(panel, seed), p, rewrite, command);
     return run_panel(panel, p, command, !*analyse_cmd, run_on_to, seed);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fig1: %s\n", e.what());

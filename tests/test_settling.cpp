@@ -105,6 +105,46 @@ TEST(Settling, AChangingFlightPeriodHasNotSettled) {
   EXPECT_EQ(v.reason, "the layer's flight period is unknown or changing");
 }
 
+// An f/4 state (the layer lands every other cycle) is classed per phase of
+// its flight: squares in every odd cycle beside disorder in the even ones is
+// squares, held by all of its phase; the same classes in a layer that lands
+// every cycle are counted together and hold half. At an equal share an
+// ordered class wins over flat or disordered in the other phase.
+std::vector<CycleState> alternating(std::int64_t cycles, Pattern odd, Pattern even, bool every_other_cycle) {
+  std::vector<CycleState> s = steady(cycles);
+  for (CycleState& c : s) {
+    c.pattern_class = c.cycle % 2 ? odd : even;
+    if (every_other_cycle && c.cycle % 2) c.landings.clear();
+  }
+  return s;
+}
+
+TEST(Settling, AnF4StateIsClassedPerPhaseOfItsFlight) {
+  const SettleVerdict f4 = assess_settling(alternating(40, Pattern::squares, Pattern::disordered, true), rule);
+  EXPECT_EQ(f4.last.layer_flight, Response::f2);
+  EXPECT_EQ(f4.last.pattern_class, Pattern::squares);
+  EXPECT_DOUBLE_EQ(f4.last.class_share, 1.0);
+  EXPECT_TRUE(f4.settled) << f4.reason;
+
+  const SettleVerdict f2 = assess_settling(alternating(40, Pattern::squares, Pattern::disordered, false), rule);
+  EXPECT_EQ(f2.last.layer_flight, Response::f1);
+  EXPECT_EQ(f2.last.pattern_class, Pattern::squares);  // a tie of the plain count: the earlier class
+  EXPECT_DOUBLE_EQ(f2.last.class_share, 0.5);
+  EXPECT_FALSE(f2.settled);
+
+  for (const Pattern other : {Pattern::flat, Pattern::disordered}) {
+    const WindowSummary w = summarize_window(alternating(20, other, Pattern::stripes, true), 0, 20);
+    EXPECT_EQ(w.pattern_class, Pattern::stripes) << to_string(other);
+  }
+  // A larger share wins whatever its class: 8 of 10 disordered beside 6 of 10 squares.
+  std::vector<CycleState> s = alternating(20, Pattern::squares, Pattern::disordered, true);
+  for (const std::size_t k : {1, 3, 5, 7}) s[k].pattern_class = Pattern::hexagons;
+  for (const std::size_t k : {0, 2}) s[k].pattern_class = Pattern::flat;
+  const WindowSummary w = summarize_window(s, 0, 20);
+  EXPECT_EQ(w.pattern_class, Pattern::disordered);
+  EXPECT_DOUBLE_EQ(w.class_share, 0.8);
+}
+
 TEST(Settling, FlightPeriodIsTheLeastShiftAfterWhichTheLandingsRepeat) {
   using V = std::vector<double>;
   EXPECT_EQ(response_from_landings(V{0.8, 1.8, 2.79, 3.81}, 0, 4), Response::f1);

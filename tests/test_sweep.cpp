@@ -235,6 +235,7 @@ TEST(Sweep, Fig2QuickPresetRunsEndToEndAndSkipsRecordedPoints) {
             std::string::npos);
   const std::string row_file = out.str("quick/fig2/points/" + t.cell(0, "point") + ".row.csv");
   std::string row = granular::testing::read_text(row_file);
+  const std::string committed = row;
   const std::string recorded = "," + t.cell(0, "pattern") + ",";
   ASSERT_NE(row.find(recorded), std::string::npos);
   row.replace(row.find(recorded), recorded.size(), t.cell(0, "pattern") == "hexagons" ? ",stripes," : ",hexagons,");
@@ -243,6 +244,25 @@ TEST(Sweep, Fig2QuickPresetRunsEndToEndAndSkipsRecordedPoints) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 3) << granular::testing::read_text(out.str("rejudge"));
   EXPECT_NE(granular::testing::read_text(out.str("rejudge")).find("CHANGES"), std::string::npos);
+
+  // A row whose class share alone differs is named, and --rewrite restores it
+  // from the committed states, saying so in the point's provenance.
+  write(row_file, committed);
+  const CsvTable original = CsvTable::read(row_file);
+  granular::CsvRow wrong;
+  for (const std::string& c : original.header()) wrong.add(c, c == "class_share" ? "0.123" : original.cell(0, c));
+  write(row_file, wrong.header() + "\n" + wrong.line() + "\n");
+  EXPECT_NE(std::system(rejudge.c_str()), 0);
+  EXPECT_NE(granular::testing::read_text(out.str("rejudge")).find("rejudge --rewrite rewrites it"), std::string::npos)
+      << granular::testing::read_text(out.str("rejudge"));
+  const std::string rewrite = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + fig2 +
+                              " rejudge --rewrite --preset quick --root " + out.str() + " > " + out.str("rewrite") +
+                              " 2>&1";
+  EXPECT_EQ(std::system(rewrite.c_str()), 0) << granular::testing::read_text(out.str("rewrite"));
+  EXPECT_EQ(CsvTable::read(row_file).cell(0, "class_share"), original.cell(0, "class_share"));
+  const std::string provenance = row_file.substr(0, row_file.size() - std::string(".row.csv").size()) + ".provenance";
+  EXPECT_NE(granular::testing::read_text(provenance).find("class_share 0.123 -> "), std::string::npos);
+  EXPECT_EQ(std::system(rejudge.c_str()), 0) << granular::testing::read_text(out.str("rejudge"));
 }
 
 // Every claim of configs/claims.csv with a sweep of its own (its driver beside

@@ -124,13 +124,11 @@ WindowSummary summarize_window(std::span<const CycleState> states, std::size_t f
   WindowSummary w;
   w.first_cycle = states[first].cycle;
   w.cycles = static_cast<std::int64_t>(count);
-  std::array<std::size_t, 5> votes{};
   std::vector<double> landings;
   double found = 0.0, measured = 0.0;
   w.peak_fraction = 0.0;  // a sum until the end
   for (std::size_t i = first; i < first + count; ++i) {
     const CycleState& c = states[i];
-    ++votes[static_cast<std::size_t>(c.pattern_class)];
     if (c.pattern.wavelength.found) {
       w.wavelength += c.pattern.wavelength.wavelength;
       found += 1.0;
@@ -147,11 +145,6 @@ WindowSummary summarize_window(std::span<const CycleState> states, std::size_t f
     landings.insert(landings.end(), c.landings.begin(), c.landings.end());
   }
   const double n = static_cast<double>(count);
-  std::size_t best = 0;
-  for (std::size_t k = 1; k < votes.size(); ++k)
-    if (votes[k] > votes[best]) best = k;
-  w.pattern_class = static_cast<Pattern>(best);
-  w.class_share = static_cast<double>(votes[best]) / n;
   w.wavelength = found > 0.0 ? w.wavelength / found : std::numeric_limits<double>::infinity();
   w.q2 /= n;
   w.q4 /= n;
@@ -161,6 +154,31 @@ WindowSummary summarize_window(std::span<const CycleState> states, std::size_t f
   w.contacts_per_particle_per_cycle /= n;
   w.layer_flight = response_from_landings(landings, static_cast<double>(w.first_cycle),
                                           static_cast<double>(states[first + count - 1].cycle + 1));
+  // The class, by the phases of the layer's flight (rule 2 in the header).
+  const std::int64_t p = w.layer_flight == Response::f2 ? 2 : w.layer_flight == Response::f4 ? 4 : 1;
+  const auto ordered = [](Pattern c) { return c == Pattern::stripes || c == Pattern::squares || c == Pattern::hexagons; };
+  std::size_t best_count = 0, best_of = 1;  // the winner's votes among the cycles of its phase
+  for (std::int64_t r = 0; r < p; ++r) {
+    std::array<std::size_t, 5> phase_votes{};
+    std::size_t of = 0;
+    for (std::size_t i = first; i < first + count; ++i)
+      if ((states[i].cycle - w.first_cycle) % p == r) {
+        ++phase_votes[static_cast<std::size_t>(states[i].pattern_class)];
+        ++of;
+      }
+    if (of == 0) continue;
+    std::size_t top = 0;  // the most frequent (ties: the earlier in Pattern's order)
+    for (std::size_t k = 1; k < phase_votes.size(); ++k)
+      if (phase_votes[k] > phase_votes[top]) top = k;
+    // A larger share wins; at an equal share an ordered class over flat or disordered.
+    const std::size_t lhs = phase_votes[top] * best_of, rhs = best_count * of;
+    const bool more_ordered = ordered(static_cast<Pattern>(top)) && !ordered(w.pattern_class);
+    if (best_count == 0 || lhs > rhs || (lhs == rhs && more_ordered)) {
+      w.pattern_class = static_cast<Pattern>(top);
+      best_count = phase_votes[top], best_of = of;
+    }
+  }
+  w.class_share = static_cast<double>(best_count) / static_cast<double>(best_of);
   return w;
 }
 

@@ -17,10 +17,22 @@
 //   (Each cycle's class: classify_pattern_at, pattern.hpp, which compares Q_m
 //   with the Q_m of ideal patterns of the same wavelength in the same box, so
 //   that the few wavelengths of a 100 D box do not hide squares or hexagons.)
-//   2. the most frequent class in B holds at least `dominance` (70 %) of its
-//      cycles, is the most frequent class in A too, and is not `disordered`
-//      (an unordered state is either still forming or not one of the states
-//      the scene is asked about, so it runs on to the cycle cap);
+//   2. the class of B holds at least `dominance` (70 %) of its cycles, is the
+//      class of A too, and is not `disordered` (an unordered state is either
+//      still forming or not one of the states the scene is asked about, so it
+//      runs on to the cycle cap). A window's class is its most frequent one,
+//      counted apart in each phase of the layer's flight: where the landings
+//      repeat every p = 2 or 4 cycles (rule 4), the cycles k with the same
+//      k mod p are counted together, and the phase whose most frequent class
+//      holds the largest share of its cycles gives the class and the share
+//      (at an equal share, squares, stripes or hexagons over flat or
+//      disordered). An f/4 pattern is read at each cycle's strongest field
+//      phase, but the cycles of its two flight phases catch the standing wave
+//      at different points of its growth, and they need not classify alike:
+//      panel (f)'s record reads squares in 27 of its odd cycles and 2 of its
+//      even ones (data/fig1/panel_f.states.csv); counted together, a clean
+//      pattern in one phase beside a muddled one in the other never reaches
+//      the dominance. For p = 1 this is the plain count;
 //   3. the mean contrasts of A and B differ by at most contrast_tolerance (15 %)
 //      of B's, and, unless flat, their mean wavelengths by wavelength_tolerance
 //      (5 %, about the wavelength's spread from cycle to cycle at L = 100);
@@ -88,8 +100,9 @@ struct SettleCriterion {
 // Means over a window of cycles.
 struct WindowSummary {
   std::int64_t first_cycle = 0, cycles = 0;
-  Pattern pattern_class = Pattern::disordered;  // the most frequent (ties: the earlier in Pattern's order)
-  double class_share = 0.0;
+  Pattern pattern_class = Pattern::disordered;  // rule 2: the most frequent, per phase of the layer's
+                                                // flight (ties within a phase: the earlier in Pattern's order)
+  double class_share = 0.0;                     // its share of the cycles of its phase
   double wavelength = 0.0, q2 = 0.0, q4 = 0.0, q6 = 0.0, contrast = 0.0;  // means
   double peak_fraction = std::numeric_limits<double>::quiet_NaN();  // mean over the cycles where it was measured
   double contacts_per_particle_per_cycle = 0.0;

@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
 #include "model/observe/settling.hpp"
 #include "model/run/point.hpp"
@@ -92,8 +93,12 @@ std::string status_of(const Sweep& sweep, const SweepPoint& pt) {
 // digits, so a value at a threshold could read otherwise; and a point resumed
 // across builds was checked by the older build before its resume, so a change
 // there is cleared only by running it from the start.
-int rejudge(const Sweep& sweep) {
-  int changed = 0, recorded = 0;
+// With rewrite, a row whose cycles, settledness and class stay and whose class
+// share alone changes (a change to how the share is counted) is rewritten
+// from its committed states, with a line in its provenance; the share and the
+// settle reason are all a row takes from the class rule besides those.
+int rejudge(const Sweep& sweep, bool rewrite, const std::string& command) {
+  int changed = 0, recorded = 0, rewritten = 0;
   std::set<std::string> changed_names;  // a ramp step after a changed one began from a state that is gone
   for (const SweepPoint& pt : sweep.points) {
     if (!point_recorded(sweep, pt)) continue;
@@ -127,13 +132,34 @@ int rejudge(const Sweep& sweep) {
                       now.settled == (row.cell(0, "settled") == "yes") &&
                       std::string(to_string(now.last.pattern_class)) == row.cell(0, "pattern") &&
                       std::abs(now.last.class_share - row.number(0, "class_share")) < 1e-9;
+    const bool share_only = !same && std::to_string(stop) == row.cell(0, "cycles") &&
+                            now.settled == (row.cell(0, "settled") == "yes") &&
+                            std::string(to_string(now.last.pattern_class)) == row.cell(0, "pattern");
+    if (rewrite && share_only) {
+      CsvRow updated;
+      for (const std::string& column : row.header())
+        updated.add(column, column == "class_share"     ? number_or_empty(now.last.class_share)
+                            : column == "settle_reason" ? now.reason
+                                                        : row.cell(0, column));
+      write_text_atomically(paths.row, updated.header() + "\n" + updated.line() + "\n");
+      append_provenance(paths.provenance, "class_share " + row.cell(0, "class_share") + " -> " +
+                                              number_or_empty(now.last.class_share) + " from its committed states (" +
+                                              command + "); every other cell unchanged");
+      ++rewritten;
+      std::printf("%-48s REWRITTEN: class share %s -> %s\n", pt.name.c_str(), row.cell(0, "class_share").c_str(),
+                  number_or_empty(now.last.class_share).c_str());
+      continue;
+    }
     changed += !same;
     if (!same) changed_names.insert(pt.name);
-    std::printf("%-48s %s%s\n", pt.name.c_str(), same ? "unchanged: " : "CHANGES: ",
-                same ? then.c_str() : (then + " -> " + after).c_str());
+    std::printf("%-48s %s%s%s\n", pt.name.c_str(), same ? "unchanged: " : "CHANGES: ",
+                same ? then.c_str() : (then + " -> " + after).c_str(),
+                share_only ? " (its class share alone: rejudge --rewrite rewrites it)" : "");
   }
-  std::printf("%s: %d of %d recorded points would change under this build's rule\n", sweep.claim.c_str(), changed,
+  std::printf("%s: %d of %d recorded points would change under this build's rule", sweep.claim.c_str(), changed,
               recorded);
+  if (rewrite) std::printf("; %d rows rewritten", rewritten);
+  std::printf("\n");
   return changed;
 }
 
@@ -171,6 +197,9 @@ int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
       "rejudge", "this build's class and settle rule on each recorded point's committed cycle states: which rows "
                  "it would change (exit status 3 if any)");
   common(rejudge_cmd);
+  bool rewrite = false;
+  rejudge_cmd->add_flag("--rewrite", rewrite,
+                        "rewrite the rows whose class share alone changes, from their committed states");
   CLI11_PARSE(app, argc, argv);
   std::string command = claim.name;
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
@@ -195,7 +224,7 @@ int sweep_main(int argc, char** argv, const ClaimDriver& claim) {
       if (!task.empty()) std::printf("%s\n", task.c_str());
       return 0;
     }
-    if (*rejudge_cmd) return rejudge(sweep) > 0 ? 3 : 0;
+    if (*rejudge_cmd) return rejudge(sweep, rewrite, command) > 0 ? 3 : 0;
     if (*analyse_cmd) return run_sweep_point(sweep, find_point(sweep, one), false, command);
     if (*point_cmd) {
       for (const std::string& n : names)
