@@ -183,6 +183,104 @@ int run_panel(const std::string& scene_panel, const Preset& p, const std::string
   return point.status == RunStatus::interrupted ? 130 : 0;
 }
 
+// The classifier and settle rule of this build applied to a run's recorded
+// history as the run applies them (at every chunk of chunk_cycles cycles), so
+// that a change of the rule can be judged on the committed runs without their
+// checkpoints: the first chunk's end where it holds, if any, and its verdict
+// on the whole history.
+struct SettleReplay {
+  std::size_t cycles = 0;
+  std::optional<SettleVerdict> first;  // at the first chunk's end where it holds
+  std::size_t first_cycle = 0;
+  SettleVerdict end;
+};
+
+SettleReplay replay_settling(const std::string& scene_panel, const std::string& name, const Preset& p) {
+  std::vector<CycleState> states = read_cycle_states_csv(p.out_dir + "/panel_" + name + ".states.csv");
+  // Each cycle classified by this build (classify_cycle), not as recorded.
+  const Scene scene = load_scene(join(p.config_dir, "scene_" + scene_panel + ".toml"));
+  const int n = static_cast<int>(std::lround(scene.box));
+  for (CycleState& c : states) c.pattern_class = classify_cycle(c, n, scene.box / n, scene.particles);
+  const std::span<const CycleState> all(states);
+  SettleReplay r;
+  r.cycles = states.size();
+  for (std::size_t k = chunk_cycles; k <= states.size() && !r.first; k += chunk_cycles) {
+    SettleVerdict v = assess_settling(all.first(k), p.settle);
+    if (v.settled) r.first = std::move(v), r.first_cycle = k;
+  }
+  r.end = assess_settling(all, p.settle);
+  return r;
+}
+
+// Prints the replay. With rewrite, a row whose verdict at its own end (settled
+// or not, and the class) stays and whose class share alone changes is
+// rewritten with this rule's share, and its provenance says so.
+int settle(const std::string& scene_panel, const std::string& name, const Preset& p, bool rewrite,
+           const std::string& command) {
+  const SettleReplay r = replay_settling(scene_panel, name, p);
+  std::printf("panel %s: %zu cycles recorded\n", name.c_str(), r.cycles);
+  if (r.first)
+    std::printf("  first settled after %zu cycles: %s, %.0f %% of the last window\n", r.first_cycle,
+                std::string(to_string(r.first->last.pattern_class)).c_str(), 100.0 * r.first->last.class_share);
+  else
+    std::printf("  never settled at a chunk's end\n");
+  const SettleVerdict& end = r.end;
+  std::printf("  after all %zu cycles: %s (%s, %.0f %% of the last window, flight %s)\n", r.cycles,
+              end.reason.c_str(), std::string(to_string(end.last.pattern_class)).c_str(),
+              100.0 * end.last.class_share, std::string(to_string(end.last.layer_flight)).c_str());
+  if (!rewrite) return 0;
+  const std::string stem = p.out_dir + "/panel_" + name;
+  const CsvTable row = CsvTable::read(stem + ".row.csv");
+  const bool same_verdict = (row.cell(0, "settled") == "yes") == end.settled &&
+                            row.cell(0, "pattern") == to_string(end.last.pattern_class) &&
+                            row.number(0, "cycles") == static_cast<double>(r.cycles);
+  if (!same_verdict) {
+    std::printf("  not rewritten: the row's verdict (%s, settled %s) is not this rule's at its end\n",
+                row.cell(0, "pattern").c_str(), row.cell(0, "settled").c_str());
+    return 3;
+  }
+  const std::string share = number_or_empty(end.last.class_share);
+  if (share == row.cell(0, "class_share")) return 0;
+  CsvRow updated;
+  for (const std::string& column : row.header()) updated.add(column, column == "class_share" ? share : row.cell(0, column));
+  write_text_atomically(stem + ".row.csv", updated.header() + "\n" + updated.line() + "\n");
+  append_provenance(stem + ".provenance", "class_share " + row.cell(0, "class_share") + " -> " + share +
+                                              " from its committed states (" + command + "); every other cell unchanged");
+  std::printf("  row rewritten: class share %s -> %s\n", row.cell(0, "class_share").c_str(), share.c_str());
+  return 0;
+}
+
+// settle.csv: the replay of every run with committed cycle states, the panels
+// and their seed replicas (panel_PANEL-seedN), for the report: where a state
+// first settled at a check, beside what it was at the end of its run.
+void write_settle_replays(const Preset& p) {
+  std::ostringstream o;
+  o << "# this build's settle rule replayed on each run's committed cycle states at the run's checks "
+       "(experiments/fig1.cpp, fig1 settle); share: of the cycles of its flight phase\n"
+    << "panel,cycles,first_settled_cycle,first_settled_class,first_settled_share,end_settled,end_class,end_share,"
+       "end_reason\n";
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(p.out_dir)) {
+    const std::string file = entry.path().filename().string(), suffix = ".states.csv";
+    if (file.rfind("panel_", 0) == 0 && file.size() > suffix.size() + 6 &&
+        file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0)
+      names.push_back(file.substr(6, file.size() - suffix.size() - 6));
+  }
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    const SettleReplay r = replay_settling(name.substr(0, name.find("-seed")), name, p);
+    o << name << ',' << r.cycles << ',';
+    if (r.first)
+      o << r.first_cycle << ',' << to_string(r.first->last.pattern_class) << ','
+        << number_or_empty(r.first->last.class_share);
+    else
+      o << ",,";
+    o << ',' << (r.end.settled ? "yes" : "no") << ',' << to_string(r.end.last.pattern_class) << ','
+      << number_or_empty(r.end.last.class_share) << ",\"" << r.end.reason << "\"\n";
+  }
+  write_text_atomically(join(p.out_dir, "settle.csv"), o.str());
+}
+
 // summary.csv from the panels' rows, in panel_columns. A row written before a
 // column existed gets an empty cell there (its panel need not be analysed again
 // for it); a row with a column no longer written is refused.
@@ -250,7 +348,8 @@ int table(const Preset& p) {
   if (body.empty()) throw std::runtime_error("no panel of the " + p.name + " preset has been run yet");
   write_text_atomically(join(p.out_dir, "summary.csv"), std::string(panel_columns) + "\n" + body);
   write_verdicts(p.out_dir);
-  std::printf("%s/summary.csv and verdict.csv written%s\n", p.out_dir.c_str(),
+  write_settle_replays(p);
+  std::printf("%s/summary.csv, verdict.csv and settle.csv written%s\n", p.out_dir.c_str(),
               missing.empty() ? "" : ("; panels not yet run:" + missing).c_str());
   return 0;
 }
@@ -323,56 +422,6 @@ int spectrum(const std::string& panel, const Preset& p) {
   }
   write_text_atomically(stem + ".spectrum.csv", csv.str());
   std::printf("%s.spectrum.csv written\n", stem.c_str());
-  return 0;
-}
-
-// The classifier and settle rule of this build applied to a panel's recorded
-// history as the run applies them (at every chunk of chunk_cycles cycles), so
-// that a change of the rule can be judged on the committed runs without their
-// checkpoints. With rewrite, a row whose verdict at its own end (settled or
-// not, and the class) stays and whose class share alone changes is rewritten
-// with this rule's share, and its provenance says so.
-int settle(const std::string& scene_panel, const std::string& name, const Preset& p, bool rewrite,
-           const std::string& command) {
-  const std::string stem = p.out_dir + "/panel_" + name;
-  std::vector<CycleState> states = read_cycle_states_csv(stem + ".states.csv");
-  // Each cycle classified by this build (classify_cycle), not as recorded.
-  const Scene scene = load_scene(join(p.config_dir, "scene_" + scene_panel + ".toml"));
-  const int n = static_cast<int>(std::lround(scene.box));
-  for (CycleState& c : states) c.pattern_class = classify_cycle(c, n, scene.box / n, scene.particles);
-  const std::span<const CycleState> all(states);
-  std::printf("panel %s: %zu cycles recorded\n", name.c_str(), states.size());
-  bool found = false;
-  for (std::size_t k = chunk_cycles; k <= states.size() && !found; k += chunk_cycles) {
-    const SettleVerdict v = assess_settling(all.first(k), p.settle);
-    if (!v.settled) continue;
-    found = true;
-    std::printf("  first settled after %zu cycles: %s, %.0f %% of the last window\n", k,
-                std::string(to_string(v.last.pattern_class)).c_str(), 100.0 * v.last.class_share);
-  }
-  if (!found) std::printf("  never settled at a chunk's end\n");
-  const SettleVerdict end = assess_settling(all, p.settle);
-  std::printf("  after all %zu cycles: %s (%s, %.0f %% of the last window, flight %s)\n", states.size(),
-              end.reason.c_str(), std::string(to_string(end.last.pattern_class)).c_str(),
-              100.0 * end.last.class_share, std::string(to_string(end.last.layer_flight)).c_str());
-  if (!rewrite) return 0;
-  const CsvTable row = CsvTable::read(stem + ".row.csv");
-  const bool same_verdict = (row.cell(0, "settled") == "yes") == end.settled &&
-                            row.cell(0, "pattern") == to_string(end.last.pattern_class) &&
-                            row.number(0, "cycles") == static_cast<double>(states.size());
-  if (!same_verdict) {
-    std::printf("  not rewritten: the row's verdict (%s, settled %s) is not this rule's at its end\n",
-                row.cell(0, "pattern").c_str(), row.cell(0, "settled").c_str());
-    return 3;
-  }
-  const std::string share = number_or_empty(end.last.class_share);
-  if (share == row.cell(0, "class_share")) return 0;
-  CsvRow updated;
-  for (const std::string& column : row.header()) updated.add(column, column == "class_share" ? share : row.cell(0, column));
-  write_text_atomically(stem + ".row.csv", updated.header() + "\n" + updated.line() + "\n");
-  append_provenance(stem + ".provenance", "class_share " + row.cell(0, "class_share") + " -> " + share +
-                                              " from its committed states (" + command + "); every other cell unchanged");
-  std::printf("  row rewritten: class share %s -> %s\n", row.cell(0, "class_share").c_str(), share.c_str());
   return 0;
 }
 

@@ -73,6 +73,29 @@ void replicas(std::ostream& md, const std::string& dir) {
   md << "\n";
 }
 
+// The runs whose state first settled, by this build's rule at the run's checks,
+// before the end of the run or in another state than at its end (settle.csv,
+// fig1 table): a settled window near a transition can be an episode.
+void settle_replays(std::ostream& md, const std::string& dir) {
+  const std::string file = dir + "/settle.csv";
+  if (!std::filesystem::exists(file)) return;
+  const CsvTable t = CsvTable::read(file);
+  std::string lines;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string first = t.cell(r, "first_settled_cycle");
+    if (first.empty() || (first == t.cell(r, "cycles") && t.cell(r, "end_settled") == "yes")) continue;
+    lines += "- " + t.cell(r, "panel") + ": settled first after " + first + " cycles, in " +
+             t.cell(r, "first_settled_class") + " (" + fixed(100.0 * t.number(r, "first_settled_share"), 0) +
+             " % of its flight phase's cycles); after all " + t.cell(r, "cycles") + " cycles " +
+             (t.cell(r, "end_settled") == "yes" ? "settled" : "not settled") + ", " + t.cell(r, "end_class") + " (" +
+             t.cell(r, "end_reason") + ")\n";
+  }
+  if (lines.empty()) return;
+  md << "This build's settle rule replayed on each run's committed cycle states at the run's checks (`" << file
+     << "`, `fig1 settle PANEL`), where a run settled before its end or in another state than at its end:\n\n"
+     << lines << "\n";
+}
+
 void figure1(std::ostream& md, const std::string& dir, const std::string& figure) {
   md << "## Figure 1: the patterns\n\n";
   const std::string summary = dir + "/summary.csv";
@@ -127,6 +150,7 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
      << " not settled or not run. Commit and machine of each panel: the `commit` and `machine` columns of `"
      << summary << "`, and `" << dir << "/panel_*.provenance` (one line per session).\n\n"
      << "![Figure 1](" << figure << ")\n\n";
+  settle_replays(md, dir);
   replicas(md, dir);
 
   // The hard cases at scale (DESIGN.md sections 4 and 6): the deepest overlap of
