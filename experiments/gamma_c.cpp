@@ -14,17 +14,27 @@
 // Statements, with the tolerance fixed before the runs:
 //   onset    |Gamma_c(up) - pi^2/4| <= kOnsetTolerance at every f* and N ramped
 //   hysteresis  Gamma_c(down) < Gamma_c(up) at some f*
+//   mechanism   ("states without patterns correspond to t_d > t_g"; t_g = t_d =
+//            T/2 in the squares and stripes), from the layer trace of each
+//            recorded step whose layer lands every cycle (points/NAME.trace.csv,
+//            model/observe/layer_flight.hpp; steps recorded before the traces
+//            were written have none): t_d - t_g above twice its standard error
+//            in every flat step, and |t_d - t_g| <= kCenteredWithin in every
+//            patterned one; per step in mechanism.csv
 //
 //   gamma_c run [--jobs J] | point NAME... | list | verdict   (model/run/sweep_cli.hpp)
-// Writes data/gamma_c/summary.csv (one row per step), onsets.csv and verdict.csv.
+// Writes data/gamma_c/summary.csv (one row per step), onsets.csv, mechanism.csv and verdict.csv.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/observe/layer_flight.hpp"
+#include "model/run/point.hpp"
 #include "model/run/ramps.hpp"
 #include "model/run/sweep_cli.hpp"
 #include "model/theory/one_ball.hpp"
@@ -35,6 +45,39 @@ namespace {
 
 constexpr double kPaperGammaC = std::numbers::pi * std::numbers::pi / 4.0;
 constexpr double kOnsetTolerance = 0.3;  // a step and a half of the ramps' 0.2
+constexpr double kCenteredWithin = 0.05;  // T: 5 % of the time between collisions (0.1 T of 2T at f/4, gamma_c2)
+
+// t_d against t_g in each recorded step with a layer trace whose layer lands
+// every cycle: writes mechanism.csv and the two statements' rows.
+void mechanism(const Sweep& sweep, const std::vector<Ramp>& ramps, double core_hours, std::ostream& verdicts) {
+  std::ostringstream m;
+  m << "# t_d and t_g of the layer bottom in each recorded step with a layer trace that lands every cycle "
+       "(experiments/gamma_c.cpp; model/observe/layer_flight.hpp): in units of T, mean over the trace's flights, "
+       "and the standard error of t_d - t_g\n"
+    << "point,gamma,pattern,flights,periods_between_collisions,td_over_T,tg_over_T,td_minus_tg,td_minus_tg_error\n";
+  int flat = 0, flat_ok = 0, patterns = 0, patterns_ok = 0;
+  for (const Ramp& ramp : ramps)
+    for (const RampStep& step : ramp.steps) {
+      const std::string path = sweep.out_dir + "/points/" + step.point + ".trace.csv";
+      if (!std::filesystem::exists(path)) continue;
+      const LayerTrace tr = read_layer_trace(path);
+      const FlightSummary f = summarize_flights(layer_flights(tr.time, tr.bottom, tr.plate), tr.period);
+      if (f.flights == 0 || std::abs(f.periods_between_collisions - 1.0) > 0.25) continue;
+      m << step.point << ',' << step.gamma << ',' << step.pattern << ',' << f.flights << ','
+        << fixed(f.periods_between_collisions, 4) << ',' << fixed(f.td_mean, 5) << ',' << fixed(f.tg_mean, 5) << ','
+        << fixed(f.td_minus_tg, 5) << ',' << fixed(f.td_minus_tg_error, 5) << '\n';
+      if (step.pattern == "flat") ++flat, flat_ok += f.td_minus_tg > 2.0 * f.td_minus_tg_error;
+      if (patterned(step.pattern)) ++patterns, patterns_ok += std::abs(f.td_minus_tg) <= kCenteredWithin;
+    }
+  write_text_atomically(sweep.out_dir + "/mechanism.csv", m.str());
+  const auto row = [&](const std::string& statement, int ok, int of, const std::string& tolerance) {
+    verdicts << statement << ",yes," << ok << " of " << of << " steps,," << tolerance << ','
+             << (of == 0 ? "not yet decided" : ok == of ? "agrees" : "differs") << ',' << core_hours << '\n';
+    std::printf("%s: %d of %d steps\n", statement.c_str(), ok, of);
+  };
+  row("t_d > t_g in the flat steps", flat_ok, flat, "above twice its error");
+  row("t_d = t_g in the patterned steps", patterns_ok, patterns, fixed(kCenteredWithin, 2) + " T");
+}
 
 int verdict(const Sweep& sweep) {
   const std::vector<Ramp> ramps = read_ramps(sweep, CsvTable::read(sweep.out_dir + "/summary.csv"));
@@ -87,6 +130,7 @@ int verdict(const Sweep& sweep) {
                : decided && crossed_both ? "differs"
                                          : "not yet decided")  // needs a ramp that crossed both ways
            << ',' << core_hours << '\n';
+  mechanism(sweep, ramps, core_hours, verdicts);
   write_text_atomically(sweep.out_dir + "/onsets.csv", onsets.str());
   write_text_atomically(sweep.out_dir + "/verdict.csv", verdicts.str());
   return 0;

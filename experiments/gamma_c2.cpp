@@ -122,17 +122,16 @@ void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, std::map<
     p.gamma = std::round(tr.gamma() * 1e4) / 1e4;
     p.core_hours = runs.has("core_hours") ? runs.number(r, "core_hours") : runs.number(r, "wall_s") / 3600.0;
     p.periods = s.periods_between_collisions;
-    std::vector<double> offset, height, td, tg, d;
+    std::vector<double> offset, height, td, tg;
     for (const LayerFlight& f : flights) {
       const double u = plate_phase_at(tr, f.t_apogee) - 0.75;
       offset.push_back(u - std::floor(u + 0.5));
       height.push_back(f.apogee_height / tr.amplitude + 1.0);
       td.push_back(f.t_d / tr.period);
       tg.push_back(f.t_g / tr.period);
-      d.push_back((f.t_d - f.t_g) / tr.period);
     }
     p.offset = estimate(offset), p.height = estimate(height), p.td = estimate(td), p.tg = estimate(tg);
-    p.td_minus_tg = estimate(d);
+    p.td_minus_tg = {s.td_minus_tg, s.td_minus_tg_error, s.flights};
     Flights& g = by_gamma[p.gamma];
     g.offset.insert(g.offset.end(), offset.begin(), offset.end());
     g.height.insert(g.height.end(), height.begin(), height.end());

@@ -348,8 +348,12 @@ TEST(LayerFlight, SummaryMeansAndSampleStandardDeviations) {
   EXPECT_DOUBLE_EQ(s.periods_std, 0.0);
   EXPECT_DOUBLE_EQ(s.apogee_height, 1.0);
   EXPECT_DOUBLE_EQ(s.fall, 2.0);
+  EXPECT_DOUBLE_EQ(s.td_minus_tg, 0.0);                     // (t_d - t_g) / T = -1, 0, 1
+  EXPECT_DOUBLE_EQ(s.td_minus_tg_error, 1.0 / std::sqrt(3.0));  // sample std 1 over sqrt(3)
   const FlightSummary one = summarize_flights(std::span<const LayerFlight>(f.data(), 1), 2.0);
   EXPECT_DOUBLE_EQ(one.td_std, 0.0);
+  EXPECT_DOUBLE_EQ(one.td_minus_tg, -1.0);
+  EXPECT_DOUBLE_EQ(one.td_minus_tg_error, 0.0);
 }
 
 TEST(LayerFlight, BadInputIsRefused) {

@@ -349,23 +349,75 @@ TEST(Sweep, EpsFitVerdictDecidesTheDropFromTheRecordedWavelengths) {
 // 2.2, 3.0, 2.2 at f* = 0.44): a crossing between 2.2 and 3.0 is an onset at
 // 2.6, within 0.3 of pi^2/4; an up leg run to its top with no pattern bounds
 // the onset above it, 3.0, beyond the tolerance; one short of its top decides nothing.
-std::string gamma_c_verdict(const std::vector<std::string>& patterns) {
+// A layer trace whose bottom rests on the plate for `rest` of each cycle T
+// after landing, then flies, reaching its apogee `rise` T after take-off
+// (half parabolas either side, 3 D high; the plate's stroke 1e-3 D, so the
+// bottom's apogee is the flight's): t_d = rest + rise, t_g = 1 - t_d.
+void write_f2_trace(const std::string& path, double rest, double rise) {
+  constexpr int S = 64;
+  const double T = 4.0, A = 1e-3, up = rise * T, down = (1.0 - rest - rise) * T;
+  std::ostringstream o;
+  o.precision(12);
+  o << "# drive period T = " << T << " sqrt(D/g), amplitude A = " << A << " D; hand-made\n"
+    << "sample,time,phase_over_T,plate_height,plate_velocity,layer_bottom,layer_mean,plate_contacts\n";
+  for (int i = 0; i <= 8 * S; ++i) {
+    const double t = i * T / S, u = t - T * std::floor(t / T) - rest * T - up;  // time from the apogee
+    const double plate = A * std::sin(2.0 * M_PI * t / T);
+    const double x = u < 0.0 ? u / up : u / down, gap = u < -up ? 0.0 : 3.0 * (1.0 - x * x);
+    o << i << ',' << t << ',' << static_cast<double>(i % S) / S << ',' << plate << ",0," << plate + gap << ','
+      << plate + gap + 3.0 << ",0\n";
+  }
+  write(path, o.str());
+}
+
+// The verdict of hand-written rows of the quick preset's ramp; a step given a
+// (rest, rise) has a layer trace too.
+std::string gamma_c_verdict_file(const std::vector<std::string>& patterns,
+                                 const std::vector<std::pair<double, double>>& flights = {}) {
   TempFolder out;
   const std::filesystem::path points = out.path() / "quick" / "gamma_c" / "points";
   std::filesystem::create_directories(points);
   const std::vector<std::string> steps = {"step00_gamma2.2", "step01_gamma3", "step02_gamma2.2"};
   const std::vector<std::string> gammas = {"2.2", "3", "2.2"};
   for (std::size_t k = 0; k < patterns.size(); ++k) {
-    std::ofstream row(points / ("f_star0.44_seed1_" + steps[k] + ".row.csv"));
+    const std::string point = "f_star0.44_seed1_" + steps[k];
+    std::ofstream row(points / (point + ".row.csv"));
     row << "point,gamma,f_star,depth,cycles,cap,settled,pattern,period,core_hours\n"
-        << "f_star0.44_seed1_" << steps[k] << ',' << gammas[k] << ",0.44,5.42,60,4,yes," << patterns[k] << ",f/2,0.1\n";
+        << point << ',' << gammas[k] << ",0.44,5.42,60,4,yes," << patterns[k] << ",f/2,0.1\n";
+    if (k < flights.size())
+      write_f2_trace((points / (point + ".trace.csv")).string(), flights[k].first, flights[k].second);
   }
   const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + driver("gamma_c") +
                           " verdict --preset quick --root " + out.str() + " > " + out.str("log") + " 2>&1";
   EXPECT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
-  const std::string verdict = granular::testing::read_text(out.str("quick/gamma_c/verdict.csv"));
+  return granular::testing::read_text(out.str("quick/gamma_c/verdict.csv"));
+}
+
+// Its row on the onset going up.
+std::string gamma_c_verdict(const std::vector<std::string>& patterns) {
+  const std::string verdict = gamma_c_verdict_file(patterns);
   const auto at = verdict.find("onset going up");
   return at == std::string::npos ? verdict : verdict.substr(at, verdict.find('\n', at) - at);
+}
+
+// The mechanism from the steps' layer traces: a flat step resting a fifth of
+// its cycle has t_d - t_g = 0.2 T > 0, a patterned one flying the whole cycle
+// with its apogee in the middle t_d = t_g; with the flat step's apogee early
+// (t_d - t_g = -0.2 T) and the patterned one's late (+0.2 T) both differ;
+// steps without traces decide nothing.
+TEST(Sweep, GammaCJudgesTheMechanismFromTheStepsLayerTraces) {
+  const std::string both = gamma_c_verdict_file({"flat", "squares"}, {{0.2, 0.4}, {0.0, 0.5}});
+  EXPECT_NE(both.find("t_d > t_g in the flat steps,yes,1 of 1 steps,,above twice its error,agrees,"),
+            std::string::npos) << both;
+  EXPECT_NE(both.find("t_d = t_g in the patterned steps,yes,1 of 1 steps,,0.05 T,agrees,"), std::string::npos)
+      << both;
+  const std::string off = gamma_c_verdict_file({"flat", "squares"}, {{0.0, 0.4}, {0.2, 0.4}});
+  EXPECT_NE(off.find("t_d > t_g in the flat steps,yes,0 of 1 steps,,above twice its error,differs,"),
+            std::string::npos) << off;
+  EXPECT_NE(off.find("t_d = t_g in the patterned steps,yes,0 of 1 steps,,0.05 T,differs,"), std::string::npos)
+      << off;
+  EXPECT_NE(gamma_c_verdict_file({"flat", "squares"}).find("0 of 0 steps,,0.05 T,not yet decided"),
+            std::string::npos);
 }
 
 TEST(Sweep, GammaCVerdictBoundsTheOnsetOfARampWithoutACrossing) {
@@ -384,7 +436,7 @@ TEST(Ramps, OnsetsAreCrossingMidpointsOrBoundsOfAnUpLegRunToItsTop) {
   for (const auto& [gamma, pattern, period] : std::vector<std::tuple<double, std::string, std::string>>{
            {2.0, "flat", "f/2"}, {2.5, "squares", "f/2"}, {3.0, "squares", "f/2"}, {2.5, "squares", "f/2"},
            {2.0, "flat", "f/2"}})
-    ramp.steps.push_back({gamma, pattern, period, true});
+    ramp.steps.push_back({gamma, pattern, period, true, ""});
   EXPECT_EQ(ramp.up().size(), 3u);
   EXPECT_EQ(ramp.down().size(), 3u);
   const StepTest f2 = [](const RampStep& s) { return patterned(s.pattern) && s.period == "f/2"; };

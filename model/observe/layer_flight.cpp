@@ -154,6 +154,9 @@ FlightSummary summarize_flights(std::span<const LayerFlight> flights, double dri
   s.td_std = td.std;
   s.tg_mean = tg.mean;
   s.tg_std = tg.std;
+  const MeanStd split = mean_std(flights, [T](const LayerFlight& f) { return (f.t_d - f.t_g) / T; });
+  s.td_minus_tg = split.mean;
+  s.td_minus_tg_error = split.std / std::sqrt(static_cast<double>(flights.size()));
   s.periods_between_collisions = per.mean;
   s.periods_std = per.std;
   s.apogee_height = mean_std(flights, [](const LayerFlight& f) { return f.apogee_height; }).mean;

@@ -107,13 +107,17 @@ std::vector<LayerFlight> layer_flights(std::span<const double> times, std::span<
 // deviations (n - 1 in the denominator; 0 for one flight) of t_d / T and
 // t_g / T; the mean number of drive periods between collisions,
 // mean (t_c' - t_c) / T (1 for a layer landing every cycle, the f/2 states;
-// 2 for every other cycle, the f/4 states); means of the apogee height and the
-// fall, in D. No flights: flights = 0 and every other field 0.
+// 2 for every other cycle, the f/4 states); the mean of (t_d - t_g) / T over
+// the flights and its standard error (the paper's test of a pattern's
+// stability: t_d > t_g in a flat layer, t_d = t_g in the patterns); means of
+// the apogee height and the fall, in D. No flights: flights = 0 and every
+// other field 0.
 // Throws std::invalid_argument unless drive_period > 0 and finite.
 struct FlightSummary {
   std::size_t flights = 0;
   double td_mean = 0.0, td_std = 0.0;  // t_d / T
   double tg_mean = 0.0, tg_std = 0.0;  // t_g / T
+  double td_minus_tg = 0.0, td_minus_tg_error = 0.0;  // (t_d - t_g) / T
   double periods_between_collisions = 0.0, periods_std = 0.0;
   double apogee_height = 0.0, fall = 0.0;  // D
 };

@@ -74,7 +74,7 @@ std::vector<Ramp> read_ramps(const Sweep& sweep, const CsvTable& summary) {
       it = ramps.end() - 1;
     }
     it->steps.push_back({summary.number(r, "gamma"), summary.cell(r, "pattern"), summary.cell(r, "period"),
-                         summary.cell(r, "settled") == "yes"});
+                         summary.cell(r, "settled") == "yes", summary.cell(r, "point")});
     it->core_hours += summary.number(r, "core_hours");
   }
   return ramps;

@@ -26,6 +26,7 @@ struct RampStep {
   double gamma = 0.0;
   std::string pattern, period;  // the summary row's class and wave period
   bool settled = false;
+  std::string point;  // its point's name (points/POINT.*)
 };
 
 struct Ramp {
