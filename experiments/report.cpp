@@ -310,6 +310,10 @@ void verdicts(std::ostream& md, const std::string& title, const std::string& dir
   const CsvTable t = CsvTable::read(path);
   const std::string summary = dir + "/summary.csv";
   const std::size_t rows = std::filesystem::exists(summary) ? CsvTable::read(summary).rows() : 0;
+  if (t.rows() == 0) {
+    md << "`" << path << "` judges no statement yet (" << rows << " recorded points in `" << summary << "`).\n\n";
+    return;
+  }
   md << "From `" << path << "` (" << rows << " recorded points in `" << summary << "`):\n\n"
      << "| statement | paper | ours | uncertainty | tolerance | verdict | cost (core-hours) |\n"
      << "|---|---|---|---|---|---|---|\n";
