@@ -240,12 +240,7 @@ int settle(const std::string& scene_panel, const std::string& name, const Preset
     return 3;
   }
   const std::string share = number_or_empty(end.last.class_share);
-  if (share == row.cell(0, "class_share")) return 0;
-  CsvRow updated;
-  for (const std::string& column : row.header()) updated.add(column, column == "class_share" ? share : row.cell(0, column));
-  write_text_atomically(stem + ".row.csv", updated.header() + "\n" + updated.line() + "\n");
-  append_provenance(stem + ".provenance", "class_share " + row.cell(0, "class_share") + " -> " + share +
-                                              " from its committed states (" + command + "); every other cell unchanged");
+  if (!rewrite_row_cells(stem + ".row.csv", stem + ".provenance", {{"class_share", share}}, command)) return 0;
   std::printf("  row rewritten: class share %s -> %s\n", row.cell(0, "class_share").c_str(), share.c_str());
   return 0;
 }

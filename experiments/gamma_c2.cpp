@@ -95,7 +95,8 @@ struct Flights {
 struct TracedRun {
   std::string name, pattern;
   double gamma = 0.0, core_hours = 0.0, periods = 0.0;
-  Estimate offset, height, td, tg, td_minus_tg;
+  Estimate offset, height, td_minus_tg;
+  double td = 0.0, tg = 0.0;  // means over the flights, T
 };
 
 bool patterned(const std::string& c) { return c == "squares" || c == "stripes" || c == "hexagons"; }
@@ -122,15 +123,13 @@ void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, std::map<
     p.gamma = std::round(tr.gamma() * 1e4) / 1e4;
     p.core_hours = runs.has("core_hours") ? runs.number(r, "core_hours") : runs.number(r, "wall_s") / 3600.0;
     p.periods = s.periods_between_collisions;
-    std::vector<double> offset, height, td, tg;
+    std::vector<double> offset, height;
     for (const LayerFlight& f : flights) {
       const double u = plate_phase_at(tr, f.t_apogee) - 0.75;
       offset.push_back(u - std::floor(u + 0.5));
       height.push_back(f.apogee_height / tr.amplitude + 1.0);
-      td.push_back(f.t_d / tr.period);
-      tg.push_back(f.t_g / tr.period);
     }
-    p.offset = estimate(offset), p.height = estimate(height), p.td = estimate(td), p.tg = estimate(tg);
+    p.offset = estimate(offset), p.height = estimate(height), p.td = s.td_mean, p.tg = s.tg_mean;
     p.td_minus_tg = {s.td_minus_tg, s.td_minus_tg_error, s.flights};
     Flights& g = by_gamma[p.gamma];
     g.offset.insert(g.offset.end(), offset.begin(), offset.end());
@@ -173,12 +172,12 @@ int main(int argc, char** argv) {
       core_hours += p.core_hours;
       used << p.name << ',' << fixed(p.gamma, 4) << ',' << p.pattern << ',' << p.offset.n << ','
            << fixed(p.periods, 4) << ',' << fixed(p.offset.mean, 5) << ',' << fixed(p.offset.error, 5) << ','
-           << fixed(p.height.mean, 4) << ',' << fixed(p.height.error, 4) << ',' << fixed(p.td.mean, 5) << ','
-           << fixed(p.tg.mean, 5) << ',' << fixed(p.td_minus_tg.mean, 5) << ',' << fixed(p.td_minus_tg.error, 5)
+           << fixed(p.height.mean, 4) << ',' << fixed(p.height.error, 4) << ',' << fixed(p.td, 5) << ','
+           << fixed(p.tg, 5) << ',' << fixed(p.td_minus_tg.mean, 5) << ',' << fixed(p.td_minus_tg.error, 5)
            << ',' << number_or_empty(p.core_hours) << '\n';
       std::printf("%-16s %6.3f %-10s %7zu %+8.4f+-%.4f %8.3f+-%.3f %8.4f %8.4f\n", p.name.c_str(), p.gamma,
                   p.pattern.c_str(), p.offset.n, p.offset.mean, p.offset.error, p.height.mean, p.height.error,
-                  p.td.mean, p.tg.mean);
+                  p.td, p.tg);
     }
     std::filesystem::create_directories(root + "/gamma_c2");
     write_text_atomically(root + "/gamma_c2/summary.csv", used.str());

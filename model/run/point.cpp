@@ -270,4 +270,24 @@ void append_provenance(const std::string& path, const std::string& what) {
   prov << utc_timestamp() << " | " << what << " | commit " << build_commit() << " | " << machine_class() << '\n';
 }
 
+bool rewrite_row_cells(const std::string& row_path, const std::string& provenance_path,
+                       const std::vector<std::pair<std::string, std::string>>& cells, const std::string& command) {
+  const CsvTable row = CsvTable::read(row_path);
+  std::string changes;
+  CsvRow updated;
+  for (const std::string& column : row.header()) {
+    std::string cell = row.cell(0, column);
+    for (const auto& [name, text] : cells)
+      if (name == column && text != cell) {
+        changes += (changes.empty() ? "" : ", ") + column + " " + cell + " -> " + text;
+        cell = text;
+      }
+    updated.add(column, cell);
+  }
+  if (changes.empty()) return false;
+  write_text_atomically(row_path, updated.header() + "\n" + updated.line() + "\n");
+  append_provenance(provenance_path, changes + " from its committed states (" + command + "); every other cell unchanged");
+  return true;
+}
+
 }  // namespace granular

@@ -110,5 +110,10 @@ struct LayerTrace {
 [[nodiscard]] double window_wavelength_spread(const std::vector<CycleState>& states, const WindowSummary& w);
 // Appends "date | what | commit | machine" to a provenance file.
 void append_provenance(const std::string& path, const std::string& what);
+// A point's one-row file (NAME.row.csv) rewritten with some cells replaced
+// (column -> new text), atomically, and a line in its provenance naming each
+// cell that changed and the command. Returns whether any cell changed.
+bool rewrite_row_cells(const std::string& row_path, const std::string& provenance_path,
+                       const std::vector<std::pair<std::string, std::string>>& cells, const std::string& command);
 
 }  // namespace granular

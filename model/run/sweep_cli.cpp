@@ -128,23 +128,14 @@ int rejudge(const Sweep& sweep, bool rewrite, const std::string& command) {
                              (row.cell(0, "settled") == "yes" ? "settled" : "at its cap");
     const std::string after = std::string(to_string(now.last.pattern_class)) + " after " + std::to_string(stop) +
                               " cycles, " + (now.settled ? "settled" : "not settled");
-    const bool same = std::to_string(stop) == row.cell(0, "cycles") &&
-                      now.settled == (row.cell(0, "settled") == "yes") &&
-                      std::string(to_string(now.last.pattern_class)) == row.cell(0, "pattern") &&
-                      std::abs(now.last.class_share - row.number(0, "class_share")) < 1e-9;
-    const bool share_only = !same && std::to_string(stop) == row.cell(0, "cycles") &&
-                            now.settled == (row.cell(0, "settled") == "yes") &&
-                            std::string(to_string(now.last.pattern_class)) == row.cell(0, "pattern");
+    const bool same_verdict = std::to_string(stop) == row.cell(0, "cycles") &&
+                              now.settled == (row.cell(0, "settled") == "yes") &&
+                              std::string(to_string(now.last.pattern_class)) == row.cell(0, "pattern");
+    const bool same = same_verdict && std::abs(now.last.class_share - row.number(0, "class_share")) < 1e-9;
+    const bool share_only = same_verdict && !same;
     if (rewrite && share_only) {
-      CsvRow updated;
-      for (const std::string& column : row.header())
-        updated.add(column, column == "class_share"     ? number_or_empty(now.last.class_share)
-                            : column == "settle_reason" ? now.reason
-                                                        : row.cell(0, column));
-      write_text_atomically(paths.row, updated.header() + "\n" + updated.line() + "\n");
-      append_provenance(paths.provenance, "class_share " + row.cell(0, "class_share") + " -> " +
-                                              number_or_empty(now.last.class_share) + " from its committed states (" +
-                                              command + "); every other cell unchanged");
+      rewrite_row_cells(paths.row, paths.provenance,
+                        {{"class_share", number_or_empty(now.last.class_share)}, {"settle_reason", now.reason}}, command);
       ++rewritten;
       std::printf("%-48s REWRITTEN: class share %s -> %s\n", pt.name.c_str(), row.cell(0, "class_share").c_str(),
                   number_or_empty(now.last.class_share).c_str());
