@@ -21,7 +21,7 @@ claim_driver = $(word 1,$(subst :, ,$(1)))
 claim_target = $(word 2,$(subst :, ,$(1)))
 claim_figure = $(word 3,$(subst :, ,$(1)))
 
-.PHONY: build deps drivers test verify figures compare paper fig4-run fig1-quick-panels test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep all quick fig1 fig1-quick fig2-quick cost-error fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare paper fig4-run fig1-quick-panels test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep bench-memory all quick fig1 fig1-quick fig2-quick cost-error fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -269,6 +269,11 @@ bench-gas: build
 
 bench-gas-sweep: build
 	cd $(BUILD) && bench/engine_bench --gas --sweep $(BENCH_FLAGS)
+
+# Nanoseconds per load from the caches and DRAM, one at a time and eight
+# (a minute): what an event whose data miss every cache pays.
+bench-memory: build
+	cd $(BUILD) && bench/engine_bench --memory $(BENCH_FLAGS)
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log

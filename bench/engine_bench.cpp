@@ -17,7 +17,13 @@
 //                                event-driven code runs: melted for C collisions
 //                                per sphere, then timed over C; its reduced
 //                                pressure beside Carnahan-Starling's checks
-//                                that the timed run is the right physics.
+//                                that the timed run is the right physics;
+//                                --side S (repeatable): N = S^3 instead
+//   engine_bench --memory [--chains K]
+//                                nanoseconds per load of the machine's caches and
+//                                DRAM, dependent and K at a time
+//                                (bench/memory_latency.hpp): the bound on an event
+//                                whose data miss every cache
 #include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
@@ -26,6 +32,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "memory_latency.hpp"
 #include "model/engine/hard_sphere_gas.hpp"
 #include "model/engine/initial_condition.hpp"
 #include "model/run/checkpoint.hpp"
@@ -122,7 +129,7 @@ double time_gas(int per_side, double phi, double melt, double timed, double firs
   return ns;
 }
 
-int gas_table(bool sweep, double phi, double melt, double timed) {
+int gas_table(std::vector<int> sides, bool sweep, double phi, double melt, double timed) {
   std::printf("engine_bench --gas, commit %s, %s, %s\n", build_commit().c_str(), machine_class().c_str(),
               utc_timestamp().c_str());
   std::printf("elastic hard spheres in the periodic cube, melted %g collisions per sphere, timed over %g; Z = p/(n kT) "
@@ -130,12 +137,27 @@ int gas_table(bool sweep, double phi, double melt, double timed) {
   std::printf("%-10s %8s %5s %12s %10s %10s %10s %10s %9s %6s %6s %7s\n", "workload", "N", "phi", "collisions/s",
               "events/s", "cross/s", "stale/s", "recheck/s", "ns/coll", "Z", "Z_CS", "ns/ns0");
   double first = 0.0;
-  const std::vector<int> sides = sweep ? std::vector<int>{22, 40, 46, 67, 100} : std::vector<int>{40};
+  if (sides.empty()) sides = sweep ? std::vector<int>{22, 40, 46, 67, 100} : std::vector<int>{40};
   for (const int side : sides) {
     const double ns = time_gas(side, phi, melt, timed, first);
     if (first == 0.0) first = ns;
   }
   std::printf("peak memory: %.1f MiB\n", peak_memory_mib());
+  return 0;
+}
+
+int memory_table(int chains) {
+  std::printf("engine_bench --memory, commit %s, %s, %s\n", build_commit().c_str(), machine_class().c_str(),
+              utc_timestamp().c_str());
+  std::printf("a chase through a random cycle of 64-byte lines: ns per load, one chase (each load waits for the "
+              "last) and %d interleaved\n", chains);
+  std::printf("%12s %14s %14s\n", "bytes", "dependent", ("interleaved x" + std::to_string(chains)).c_str());
+  std::vector<std::size_t> sets;
+  for (std::size_t b = std::size_t{16} << 10; b <= std::size_t{1} << 30; b *= 2) sets.push_back(b);
+  for (const bench::LoadCost& row : bench::measure_load_costs(sets, std::size_t{1} << 22, chains)) {
+    std::printf("%12zu %14.2f %14.2f\n", row.bytes, row.ns_dependent, row.ns_independent);
+    std::fflush(stdout);
+  }
   return 0;
 }
 
@@ -161,8 +183,15 @@ int main(int argc, char** argv) {
   app.add_option("--phi", phi, "the gas's packing fraction")->check(CLI::Range(0.01, 0.5));
   app.add_option("--melt", melt, "collisions per sphere before timing the gas")->check(CLI::Range(0.0, 1e4));
   app.add_option("--timed", timed, "collisions per sphere timed in the gas")->check(CLI::Range(0.1, 1e4));
+  std::vector<int> sides;
+  app.add_option("--side", sides, "with --gas: time N = S^3 spheres (repeatable)")->check(CLI::Range(4, 200));
+  bool memory = false;
+  int chains = 8;
+  app.add_flag("--memory", memory, "time loads from the caches and DRAM instead of the engine");
+  app.add_option("--chains", chains, "with --memory: independent chases in flight")->check(CLI::Range(1, 64));
   CLI11_PARSE(app, argc, argv);
-  if (gas) return gas_table(sweep, phi, melt, timed);
+  if (memory) return memory_table(chains);
+  if (gas) return gas_table(sides, sweep, phi, melt, timed);
   std::vector<std::pair<std::string, Scene>> runs;
   for (const std::string& file : scenes) runs.emplace_back(std::filesystem::path(file).stem().string(), load_scene(file));
   if (sweep) {
