@@ -345,6 +345,45 @@ TEST(Sweep, EpsFitVerdictDecidesTheDropFromTheRecordedWavelengths) {
                 .find("not yet decided"), std::string::npos);
 }
 
+// The box study's verdict on hand-written rows of the paper preset's points at
+// f* = 0.44 in L = 40 D beside Figure 1's panel (b) in L = 100 D (lambda 20 D,
+// stripes): 3 % longer and stripes agrees on both; 10 % longer and squares
+// differs on both; the seeds' difference is their relative one; a point with no
+// L = 100 D reference (f* = 0.8, no Figure 2 summary) decides nothing.
+TEST(Sweep, BoxSizeVerdictJudgesEachPointAgainstTheSameFStarInThePapersBox) {
+  TempFolder out;
+  std::filesystem::create_directories(out.path() / "box_size" / "points");
+  std::filesystem::create_directories(out.path() / "fig1");
+  std::ofstream(out.path() / "fig1" / "summary.csv")
+      << "panel,gamma,f_star,particles,box,cycles,settled,pattern,lambda,wall_s\n"
+      << "b,3,0.44,60000,100,640,yes,stripes,20,3600\n";
+  const auto row = [&](const std::string& point, const std::string& cells) {
+    std::ofstream(out.path() / "box_size" / "points" / (point + ".row.csv"))
+        << "point,settled,cycles,cap,pattern,lambda,lambda_spread,core_hours\n" << point << ',' << cells << ",0.1\n";
+  };
+  row("f_star0.44_box40_depth5.42_seed1", "yes,150,300,stripes,20.6,0.2");
+  row("f_star0.44_box40_depth5.42_seed2", "no,300,300,squares,22,0.2");
+  row("f_star0.8_box40_depth5.42_seed1", "yes,150,300,stripes,21,0.2");
+  const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + driver("box_size") +
+                          " verdict --root " + out.str() + " > " + out.str("log") + " 2>&1";
+  ASSERT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
+  const std::string verdict = granular::testing::read_text(out.str("box_size/verdict.csv"));
+  const auto line = [&](const std::string& start) {
+    const auto at = verdict.find(start);
+    return at == std::string::npos ? "(no row " + start + " in: " + verdict + ")"
+                                   : verdict.substr(at, verdict.find('\n', at) - at);
+  };
+  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 1 (L/lambda 1.9): lambda").find(",0.030,"), std::string::npos) << verdict;
+  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 1 (L/lambda 1.9): lambda").find(",agrees,"), std::string::npos) << verdict;
+  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 1: the class").find(",agrees,"), std::string::npos) << verdict;
+  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 2 (L/lambda 1.8): lambda").find(",differs,"), std::string::npos) << verdict;
+  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 2: the class").find("stripes,squares,,,differs"), std::string::npos)
+      << verdict;
+  EXPECT_NE(line("f* = 0.44 in L = 40 D: the two seeds").find(",0.066,"), std::string::npos) << verdict;
+  EXPECT_NE(line("f* = 0.80 in L = 40 D seed 1 (L/lambda 1.9): lambda").find("not yet decided"), std::string::npos)
+      << verdict;
+}
+
 // The onset's verdict on hand-written rows of the quick preset's ramp (Gamma
 // 2.2, 3.0, 2.2 at f* = 0.44): a crossing between 2.2 and 3.0 is an onset at
 // 2.6, within 0.3 of pi^2/4; an up leg run to its top with no pattern bounds
