@@ -101,12 +101,14 @@ int verdict(const Sweep& sweep) {
     const double cost = t.number(r, "core_hours") + (ref.recorded ? ref.core_hours : 0.0);
     std::printf("%-34s %s, lambda %s D (L/lambda %s) against %s (%s, %s D): lambda %s, class %s\n", where.c_str(),
                 here ? t.cell(r, "pattern").c_str() : "not recorded", fixed(lambda, 2).c_str(),
-                fixed(scene.box / lambda, 1).c_str(), ref.recorded ? ref.source.c_str() : "no reference",
+                here ? fixed(scene.box / lambda, 1).c_str() : "", ref.recorded ? ref.source.c_str() : "no reference",
                 ref.pattern.c_str(), fixed(ref.lambda, 2).c_str(), lambda_verdict.c_str(), class_verdict.c_str());
-    v << where << " (L/lambda " << (here ? fixed(scene.box / lambda, 1) : "") << "): lambda as in L = 100 D (relative change),0,"
-      << change << ',' << error << ',' << kLambdaTolerance << ',' << lambda_verdict << ',' << cost << '\n'
+    v << where << ": lambda as in L = 100 D (relative change),0," << change << ',' << error << ','
+      << kLambdaTolerance << ',' << lambda_verdict << ',' << cost << '\n'
       << where << ": the class of L = 100 D," << ref.pattern << ',' << (here ? t.cell(r, "pattern") : "") << ",,,"
-      << class_verdict << ',' << cost << '\n';
+      << class_verdict << ',' << cost << '\n'
+      << where << ": wavelengths in the box (L/lambda),," << (here ? fixed(scene.box / lambda, 1) : "") << ",,,"
+      << (here ? "reported" : "not yet decided") << ",\n";
   }
   for (const auto& [key, lambdas] : by_seed) {
     if (lambdas.size() < 2) continue;

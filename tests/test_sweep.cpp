@@ -373,14 +373,15 @@ TEST(Sweep, BoxSizeVerdictJudgesEachPointAgainstTheSameFStarInThePapersBox) {
     return at == std::string::npos ? "(no row " + start + " in: " + verdict + ")"
                                    : verdict.substr(at, verdict.find('\n', at) - at);
   };
-  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 1 (L/lambda 1.9): lambda").find(",0.030,"), std::string::npos) << verdict;
-  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 1 (L/lambda 1.9): lambda").find(",agrees,"), std::string::npos) << verdict;
+  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 1: lambda").find(",0.030,"), std::string::npos) << verdict;
+  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 1: lambda").find(",agrees,"), std::string::npos) << verdict;
   EXPECT_NE(line("f* = 0.44 in L = 40 D seed 1: the class").find(",agrees,"), std::string::npos) << verdict;
-  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 2 (L/lambda 1.8): lambda").find(",differs,"), std::string::npos) << verdict;
+  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 2: lambda").find(",differs,"), std::string::npos) << verdict;
   EXPECT_NE(line("f* = 0.44 in L = 40 D seed 2: the class").find("stripes,squares,,,differs"), std::string::npos)
       << verdict;
+  EXPECT_NE(line("f* = 0.44 in L = 40 D seed 2: wavelengths").find(",1.8,"), std::string::npos) << verdict;
   EXPECT_NE(line("f* = 0.44 in L = 40 D: the two seeds").find(",0.066,"), std::string::npos) << verdict;
-  EXPECT_NE(line("f* = 0.80 in L = 40 D seed 1 (L/lambda 1.9): lambda").find("not yet decided"), std::string::npos)
+  EXPECT_NE(line("f* = 0.80 in L = 40 D seed 1: lambda").find("not yet decided"), std::string::npos)
       << verdict;
 }
 
