@@ -56,10 +56,7 @@ Reading reference(const std::string& root, double f_star, double depth) {
   if (std::filesystem::exists(fig1)) {
     const CsvTable t = CsvTable::read(fig1);
     for (std::size_t r = 0; r < t.rows(); ++r) {
-      Scene panel;
-      panel.particles = static_cast<std::int64_t>(t.number(r, "particles"));
-      panel.box = t.number(r, "box");
-      if (std::abs(t.number(r, "f_star") - f_star) < 1e-9 && std::abs(panel.depth() - depth) < 0.01 &&
+      if (std::abs(t.number(r, "f_star") - f_star) < 1e-9 && std::abs(row_depth(t, r) - depth) < 0.01 &&
           std::abs(t.number(r, "gamma") - 3.0) < 1e-9 && t.cell(r, "settled") == "yes")
         return {true, t.cell(r, "pattern"), "fig1 panel " + t.cell(r, "panel"), t.number(r, "lambda"), 0.0,
                 t.number(r, "wall_s") / 3600.0};

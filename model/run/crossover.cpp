@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "model/engine/scene.hpp"
 #include "model/io/csv_table.hpp"
+#include "model/run/recorded.hpp"
 
 namespace granular {
 
@@ -19,11 +19,7 @@ void read_classed_points(const std::string& path, const std::string& name_column
     const bool settled = t.cell(r, "settled") == "yes";
     const bool at_cap = t.has("cap") && t.number(r, "cycles") >= t.number(r, "cap");
     if (!(settled || at_cap) || t.number(r, "cycles") < min_cycles) continue;
-    // A Figure 1 panel has no depth column: N from its P in its box.
-    Scene panel;
-    panel.particles = static_cast<std::int64_t>(t.number(r, "particles"));
-    panel.box = t.number(r, "box");
-    const double depth = t.has("depth") ? t.number(r, "depth") : panel.depth();
+    const double depth = row_depth(t, r);
     const double hours = t.has("core_hours") ? t.number(r, "core_hours") : t.number(r, "wall_s") / 3600.0;
     points.push_back({std::round(depth * 100.0) / 100.0, t.number(r, "f_star"), hours, t.cell(r, "pattern"),
                       t.cell(r, "period"), path + ": " + t.cell(r, name_column),

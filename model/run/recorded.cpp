@@ -9,6 +9,14 @@ bool row_recorded(const CsvTable& summary, std::size_t row) {
   return summary.cell(row, "settled") == "yes" || summary.number(row, "cycles") >= summary.number(row, "cap");
 }
 
+double row_depth(const CsvTable& summary, std::size_t row) {
+  if (summary.has("depth")) return summary.number(row, "depth");
+  Scene panel;
+  panel.particles = static_cast<std::int64_t>(summary.number(row, "particles"));
+  panel.box = summary.number(row, "box");
+  return panel.depth();
+}
+
 std::map<double, RecordedWavelength> recorded_wavelengths(const Sweep& sweep, const CsvTable& summary,
                                                           double min_cycles,
                                                           const std::function<double(const Scene&)>& parameter,

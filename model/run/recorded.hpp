@@ -15,6 +15,10 @@ namespace granular {
 // ran its cap (sweep.hpp's point_recorded, read from the summary).
 [[nodiscard]] bool row_recorded(const CsvTable& summary, std::size_t row);
 
+// The depth N = H/D of a row: a sweep's depth column, or, for a Figure 1 panel
+// (which has none), from its P in its box.
+[[nodiscard]] double row_depth(const CsvTable& summary, std::size_t row);
+
 struct RecordedWavelength {
   std::string pattern;                  // "flat": no wavelength
   double lambda = 0.0, spread = 0.0;    // D; spread: over the last settle window
