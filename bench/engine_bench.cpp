@@ -18,7 +18,10 @@
 //                                per sphere, then timed over C; its reduced
 //                                pressure beside Carnahan-Starling's checks
 //                                that the timed run is the right physics;
-//                                --side S (repeatable): N = S^3 instead
+//                                --side S (repeatable): N = S^3 instead;
+//                                --cell-side A: cells at least A D wide, so
+//                                that the instructions per collision against
+//                                the candidates per search price a candidate
 //   engine_bench --memory [--chains K]
 //                                nanoseconds per load of the machine's caches and
 //                                DRAM, dependent and K at a time
@@ -104,8 +107,11 @@ void run_pair_collisions(Simulation& sim, std::uint64_t collisions, double step)
 }
 
 // The gas of per_side^3 spheres at phi: melted, then timed; one line of the table.
-double time_gas(int per_side, double phi, double melt, double timed, double first_ns) {
-  const HardSphereGas gas = make_hard_sphere_gas(per_side, phi, 1.0, 1);
+// cell_side: the grid's smallest cell side (0: the engine's own, the largest diameter).
+double time_gas(int per_side, double phi, double melt, double timed, double cell_side, double first_ns) {
+  HardSphereGas gas = make_hard_sphere_gas(per_side, phi, 1.0, 1);
+  gas.scene.min_cell_side = cell_side;
+  gas.scene.validate();
   const auto n = static_cast<double>(gas.particles.size());
   Simulation sim(gas.scene, gas.particles);
   const double z_cs = reference::carnahan_starling_compressibility_factor(phi);
@@ -114,6 +120,7 @@ double time_gas(int per_side, double phi, double melt, double timed, double firs
   const double step = 0.1 / rate;
   run_pair_collisions(sim, static_cast<std::uint64_t>(0.5 * melt * n), step);
   const EventCounts before = sim.counts();
+  const std::uint64_t searches0 = sim.searches();
   const double t0 = sim.time(), w0 = sim.diagnostics().pair_virial;
   const auto start = std::chrono::steady_clock::now();
   run_pair_collisions(sim, static_cast<std::uint64_t>(0.5 * timed * n), step);
@@ -122,24 +129,29 @@ double time_gas(int per_side, double phi, double melt, double timed, double firs
   // Z = p / (n k T) = 1 + sum(r_12 . J_1) / (3 N T t), T = 1 (elastic: it stays 1).
   const double z = 1.0 + (sim.diagnostics().pair_virial - w0) / (3.0 * n * (sim.time() - t0));
   const double ns = 1e9 * wall / static_cast<double>(c.pair);
-  std::printf("%-10s %8.0f %5.3f %12.4g %10.4g %10.4g %10.4g %10.4g %9.1f %6.3f %6.3f %7.2f\n", "gas", n, phi,
-              c.pair / wall, c.all() / wall, c.cell_cross / wall, c.stale / wall, c.recheck / wall, ns, z, z_cs,
-              first_ns > 0.0 ? ns / first_ns : 1.0);
+  // A search takes the spheres of 27 cells: on average 27 N / cells of them.
+  const double searches = static_cast<double>(sim.searches() - searches0) / static_cast<double>(c.pair);
+  const double candidates = 27.0 * n / static_cast<double>(sim.grid().cells());
+  std::printf("%-10s %8.0f %5.3f %12.4g %10.4g %10.4g %10.4g %10.4g %9.1f %6.3f %6.3f %7.2f %11.3f %11.2f\n", "gas",
+              n, phi, c.pair / wall, c.all() / wall, c.cell_cross / wall, c.stale / wall, c.recheck / wall, ns, z,
+              z_cs, first_ns > 0.0 ? ns / first_ns : 1.0, searches, candidates);
   std::fflush(stdout);
   return ns;
 }
 
-int gas_table(std::vector<int> sides, bool sweep, double phi, double melt, double timed) {
+int gas_table(std::vector<int> sides, bool sweep, double phi, double melt, double timed, double cell_side) {
   std::printf("engine_bench --gas, commit %s, %s, %s\n", build_commit().c_str(), machine_class().c_str(),
               utc_timestamp().c_str());
   std::printf("elastic hard spheres in the periodic cube, melted %g collisions per sphere, timed over %g; Z = p/(n kT) "
               "from the virial, Z_CS Carnahan-Starling's\n", melt, timed);
-  std::printf("%-10s %8s %5s %12s %10s %10s %10s %10s %9s %6s %6s %7s\n", "workload", "N", "phi", "collisions/s",
-              "events/s", "cross/s", "stale/s", "recheck/s", "ns/coll", "Z", "Z_CS", "ns/ns0");
+  if (cell_side > 0.0) std::printf("cells at least %g D a side\n", cell_side);
+  std::printf("%-10s %8s %5s %12s %10s %10s %10s %10s %9s %6s %6s %7s %11s %11s\n", "workload", "N", "phi",
+              "collisions/s", "events/s", "cross/s", "stale/s", "recheck/s", "ns/coll", "Z", "Z_CS", "ns/ns0",
+              "search/coll", "cand/search");
   double first = 0.0;
   if (sides.empty()) sides = sweep ? std::vector<int>{22, 40, 46, 67, 100} : std::vector<int>{40};
   for (const int side : sides) {
-    const double ns = time_gas(side, phi, melt, timed, first);
+    const double ns = time_gas(side, phi, melt, timed, cell_side, first);
     if (first == 0.0) first = ns;
   }
   std::printf("peak memory: %.1f MiB\n", peak_memory_mib());
@@ -185,13 +197,16 @@ int main(int argc, char** argv) {
   app.add_option("--timed", timed, "collisions per sphere timed in the gas")->check(CLI::Range(0.1, 1e4));
   std::vector<int> sides;
   app.add_option("--side", sides, "with --gas: time N = S^3 spheres (repeatable)")->check(CLI::Range(4, 200));
+  double cell_side = 0.0;
+  app.add_option("--cell-side", cell_side, "with --gas: the grid's cells at least this wide (D; default the "
+                 "largest diameter), to price a candidate of a search")->check(CLI::Range(1.0, 10.0));
   bool memory = false;
   int chains = 8;
   app.add_flag("--memory", memory, "time loads from the caches and DRAM instead of the engine");
   app.add_option("--chains", chains, "with --memory: independent chases in flight")->check(CLI::Range(1, 64));
   CLI11_PARSE(app, argc, argv);
   if (memory) return memory_table(chains);
-  if (gas) return gas_table(sides, sweep, phi, melt, timed);
+  if (gas) return gas_table(sides, sweep, phi, melt, timed, cell_side);
   std::vector<std::pair<std::string, Scene>> runs;
   for (const std::string& file : scenes) runs.emplace_back(std::filesystem::path(file).stem().string(), load_scene(file));
   if (sweep) {

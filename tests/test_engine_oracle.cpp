@@ -75,6 +75,27 @@ Contact brute_force_next_contact(const Simulation& sim, double horizon) {
   return best;
 }
 
+// The periodic cube (no walls, plate or gravity): every pair through its nearest
+// image, by the rounding formula (the engine shifts by one box at most). Within
+// the horizons checked, a contact is always between nearest images: the cube is
+// at least three cells of a diameter wide.
+Contact brute_force_next_gas_contact(const Simulation& sim, double /*horizon*/) {
+  const double t0 = sim.time();
+  const auto r = sim.positions_at(t0);
+  const auto v = sim.velocities_at(t0);
+  const auto& ps = sim.particles();
+  const double L = sim.scene().box;
+  Contact best;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    for (std::size_t j = i + 1; j < ps.size(); ++j) {
+      Vec3 dr = r[i] - r[j];
+      for (int k = 0; k < 3; ++k) dr[k] -= L * std::round(dr[k] / L);
+      const double tau = pair_time(dr, v[i] - v[j], ps[i].radius + ps[j].radius);
+      if (t0 + tau < best.time) best = {t0 + tau, EventKind::pair, i, j};
+    }
+  return best;
+}
+
 // Steps the engine through bookkeeping and stale events up to its next contact.
 Contact engine_next_contact(Simulation& sim) {
   for (;;) {
@@ -91,10 +112,11 @@ Contact engine_next_contact(Simulation& sim) {
   }
 }
 
-void check_against_brute_force(Simulation& sim, int contacts) {
+void check_against_brute_force(Simulation& sim, int contacts,
+                               Contact (*brute_force)(const Simulation&, double) = brute_force_next_contact) {
   for (int k = 0; k < contacts; ++k) {
     const Contact engine = engine_next_contact(sim);
-    const Contact oracle = brute_force_next_contact(sim, engine.time - sim.time() + 1.0);
+    const Contact oracle = brute_force(sim, engine.time - sim.time() + 1.0);
     ASSERT_NEAR(engine.time, oracle.time, 1e-9) << "contact " << k << ": engine " << to_string(engine.kind)
                                                 << " of " << engine.a << " vs brute force " << to_string(oracle.kind) << " of " << oracle.a;
     ASSERT_EQ(engine.kind, oracle.kind) << "contact " << k;
@@ -136,6 +158,34 @@ TEST(EngineOracle, APairWhosePartnerHasAnEarlierEventOfItsOwnIsLeftToThePartner)
   EXPECT_GT(sim.events()[i].time, 1.5);
   check_against_brute_force(sim, 3);
   EXPECT_EQ(sim.counts().pair, 3u);
+}
+
+// The elastic gas in the periodic cube, with the engine's cells (6 a side) and
+// with cells of a third of the cube (scene.min_cell_side), where every sphere
+// is a candidate of every search and separations reach across the whole cube:
+// the nearest image, the wrap at a crossing and the grid's independence.
+TEST(EngineOracle, NextContactEqualsBruteForceInThePeriodicGas) {
+  for (const double cell_side : {0.0, 2.0}) {
+    auto gas = testing::make_gas(5, 0.3, 1.0, 11);
+    gas.scene.min_cell_side = cell_side;
+    Simulation sim(gas.scene, gas.particles);
+    EXPECT_EQ(sim.grid().cells(), cell_side == 0.0 ? 216u : 27u);
+    check_against_brute_force(sim, 2000, brute_force_next_gas_contact);
+    EXPECT_GT(sim.counts().cell_cross, 100u) << "cells of " << cell_side;
+  }
+}
+
+TEST(Scene, ACellSideBelowTheLargestDiameterOrAboveAThirdOfTheBoxIsRefused) {
+  auto gas = testing::make_gas(5, 0.3, 1.0, 11);
+  for (const double bad : {0.5, 0.999, 2.5, -1.0}) {
+    gas.scene.min_cell_side = bad;
+    try {
+      gas.scene.validate();
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("min_cell_side"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(EngineOracle, NextContactEqualsBruteForceForFastSpinningPolydisperseSpheres) {

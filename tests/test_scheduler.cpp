@@ -1,6 +1,7 @@
 // Oracle test of the event queue (model/engine/scheduler.hpp): after every set(), the
 // tournament tree's earliest() must be the index of the smallest time, the
-// lowest such index on ties, exactly as std::min_element over the array says.
+// lowest such index on ties, exactly as std::min_element over the array says,
+// and runner_up() the second of the (time, index) pairs in order.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,6 +43,15 @@ void check_against_brute_force(std::size_t n, std::uint64_t seed, int updates) {
     times[i] = t;
     tree.set(i, t);
     const auto best = static_cast<std::size_t>(std::min_element(times.begin(), times.end()) - times.begin());
+    // The runner-up: the second of the (time, index) pairs in order, or n if there is none.
+    std::size_t second = n;
+    for (std::size_t s = 0; s < n; ++s)
+      if (s != best && (second == n || times[s] < times[second])) second = s;
+    if (tree.runner_up() != second) {
+      ++failures;
+      ADD_FAILURE() << "n " << n << ", update " << k << ": runner-up " << tree.runner_up() << ", brute force "
+                    << second;
+    }
     if (tree.earliest() != best || tree.earliest_time() != times[best] || tree.time(i) != t) {
       ++failures;
       ADD_FAILURE() << "n " << n << ", update " << k << " (slot " << i << " <- " << t << "): earliest "
@@ -76,6 +86,17 @@ TEST(EventTree, TiesGoToTheLowestIndex) {
   tree.set(0, 0.5);
   tree.set(0, inf);
   EXPECT_EQ(tree.earliest(), 5u);
+  EXPECT_EQ(tree.runner_up(), 6u);  // 5 and 6 at 1.0, 3 at 2.0
+}
+
+TEST(EventTree, RunnerUpOfOneSlotIsNone) {
+  EventTree tree(1);
+  tree.set(0, 1.0);
+  EXPECT_EQ(tree.runner_up(), 1u);
+  EventTree three(3);  // a padded leaf (index 3) never counts, even when every time is infinite
+  EXPECT_EQ(three.runner_up(), 1u);
+  three.set(1, 2.0);
+  EXPECT_EQ(three.runner_up(), 0u);
 }
 
 TEST(EventTree, EarliestMatchesBruteForceForSizeOne) { check_against_brute_force(1, 101, 100000); }

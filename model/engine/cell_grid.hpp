@@ -112,6 +112,15 @@ class CellGrid {
     return n;
   }
 
+  // Prefetches the heads of the 27 cells around `cell` (a hint: edges not wrapped).
+  void prefetch_heads(std::int32_t cell) const {
+    for (std::int32_t dz = -1; dz <= 1; ++dz)
+      for (std::int32_t dy = -1; dy <= 1; ++dy) {
+        const std::int64_t c = static_cast<std::int64_t>(cell) + (static_cast<std::int64_t>(dz) * ny_ + dy) * nx_;
+        if (c >= 1 && c + 1 < static_cast<std::int64_t>(head_.size())) __builtin_prefetch(&head_[c - 1]);
+      }
+  }
+
   // Calls f(j) for every sphere j in the 27 cells around `cell` (including `cell`).
   template <class F>
   void for_each_neighbour(std::int32_t cell, F&& f) const {

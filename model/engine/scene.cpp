@@ -62,6 +62,7 @@ void Scene::validate() const {
   require_in(contact.beta0, "material.beta0", -1.0, 1.0);
   require_in(contact.min_rebound_speed, "regularisation.min_rebound_speed", 0.0, 0.1);
   require_in(tc_duration, "regularisation.tc_duration", 0.0, 1.0);
+  if (min_cell_side != 0.0) require_in(min_cell_side, "min_cell_side", largest_diameter(), box / 3.0);
   if (lid_height) require_in(*lid_height, "container.lid_height", 2.0, 1e6);
   if (container == Container::vibrated_box) {
     std::ostringstream what;

@@ -55,6 +55,11 @@ struct Scene {
   // [container]
   Container container = Container::vibrated_box;
   std::optional<double> lid_height;  // hard lid at this height above z = 0; none by default
+  // The neighbour grid's smallest cell side (D); 0: the largest diameter, the
+  // engine's own choice (the fewest candidates per search). Not a scene-file
+  // key but a measurement's knob (engine_bench --gas --cell-side): larger cells
+  // trade cell crossings for candidates, which prices a candidate.
+  double min_cell_side = 0.0;
 
   // [initial]
   std::uint64_t seed = 1;

@@ -33,6 +33,18 @@ class EventTree {
   }
 
   [[nodiscard]] std::size_t earliest() const { return winner_[1]; }
+  // The second earliest (ties to the lower index), or size() if there is none:
+  // the earliest of the winners that earliest() beat on its way to the root,
+  // one per level. The engine prefetches its event, the likely next one.
+  [[nodiscard]] std::size_t runner_up() const {
+    std::uint32_t best = static_cast<std::uint32_t>(leaves_);
+    double best_time = std::numeric_limits<double>::infinity();
+    for (std::size_t k = leaves_ + winner_[1]; k > 1; k /= 2) {
+      const std::uint32_t w = winner_[k ^ 1];
+      if (times_[w] < best_time || (times_[w] == best_time && w < best)) best = w, best_time = times_[w];
+    }
+    return best < count_ ? best : count_;
+  }
   [[nodiscard]] double earliest_time() const { return times_[winner_[1]]; }
   [[nodiscard]] double time(std::size_t index) const { return times_[index]; }
   [[nodiscard]] std::size_t size() const { return count_; }

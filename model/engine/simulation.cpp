@@ -85,17 +85,23 @@ void Simulation::build_grid() {
   for (const Particle& p : particles_)
     if (!(p.radius <= largest_radius_ * (1.0 + 1e-12) && p.radius > 0.0))
       throw std::invalid_argument("simulation: a sphere's diameter exceeds 1 + layer.diameter_spread");
+  const double cell_side = std::max(2.0 * largest_radius_, scene_.min_cell_side);
   grid_ = scene_.container == Container::periodic_gas
-              ? CellGrid::periodic_cube(scene_.box, 2.0 * largest_radius_, particles_.size())
-              : CellGrid(scene_.box, 2.0 * largest_radius_, scene_.grid_floor(), scene_.grid_ceiling(),
-                         particles_.size());
+              ? CellGrid::periodic_cube(scene_.box, cell_side, particles_.size())
+              : CellGrid(scene_.box, cell_side, scene_.grid_floor(), scene_.grid_ceiling(), particles_.size());
 }
 
 Vec3 Simulation::separation(const Vec3& a, const Vec3& b) const {
   Vec3 d = a - b;
   if (grid_.periodic()) {
-    const double L = scene_.box;
-    for (int k = 0; k < 3; ++k) d[k] -= L * std::round(d[k] / L);
+    // The nearest image. Every sphere is in its cell at the present time (a
+    // crossing moves it by L when it leaves the cube), so |d| < L and one shift
+    // of L at most does it: d - L round(d / L) without the divisions and the
+    // library's round, which were 81 of the 210 instructions a candidate of a
+    // search cost in the gas (bench/PERFORMANCE.md). The same result but at
+    // |d| = L/2, which no two neighbours reach.
+    const double L = scene_.box, half = 0.5 * L;
+    for (int k = 0; k < 3; ++k) d[k] -= d[k] >= half ? L : (d[k] <= -half ? -L : 0.0);
   }
   return d;
 }
@@ -106,7 +112,18 @@ std::size_t Simulation::gather(std::size_t i, std::vector<std::int32_t>& candida
   return count;
 }
 
-void Simulation::predict(std::size_t i) { search(i, candidates_, gather(i, candidates_)); }
+void Simulation::prefetch_upcoming_links() const {
+  if (upcoming_ >= particles_.size()) return;
+  const Event& e = events_[upcoming_];
+  if (e.kind == EventKind::pair) __builtin_prefetch(&particles_[e.partner]);
+  grid_.prefetch_heads(particles_[upcoming_].cell);
+}
+
+void Simulation::predict(std::size_t i) {
+  const std::size_t count = gather(i, candidates_);
+  prefetch_upcoming_links();
+  search(i, candidates_, count);
+}
 
 void Simulation::search(std::size_t i, const std::vector<std::int32_t>& gathered, std::size_t count) {
   Particle& p = particles_[i];
@@ -227,6 +244,7 @@ void Simulation::apply_pair(std::size_t i, std::size_t j) {
   // prefetched candidates arrive while i's are worked through (5 to 8% less wall).
   const std::size_t count_i = gather(i, candidates_);
   const std::size_t count_j = gather(j, partner_candidates_);
+  prefetch_upcoming_links();
   search(i, candidates_, count_i);
   search(j, partner_candidates_, count_j);
 }
@@ -310,6 +328,14 @@ void Simulation::step() {
     next_reorder_ += reorder_interval;
   }
   const std::size_t i = tree_.earliest();
+  // The runner-up is the next event unless this one's outcome comes first. Its
+  // data arrive while this event is applied (0.93 of the wall at 10^6 spheres,
+  // bench/PERFORMANCE.md); the bits are the same.
+  upcoming_ = tree_.runner_up();
+  if (upcoming_ < particles_.size()) {
+    __builtin_prefetch(&events_[upcoming_]);
+    __builtin_prefetch(&particles_[upcoming_]);
+  }
   const Event event = events_[i];
   if (!(event.time >= now_)) {
     std::ostringstream msg;

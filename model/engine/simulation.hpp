@@ -150,6 +150,10 @@ class Simulation {
   void predict(std::size_t i);
   // Lists the spheres of the 27 cells around sphere i and prefetches their states.
   std::size_t gather(std::size_t i, std::vector<std::int32_t>& candidates);
+  // Prefetches the second links of the likely next event's chain (its partner,
+  // the heads of its cells), whose first (its event, its sphere) step() asked
+  // for: a head start on the misses that begin every event beyond 10^5 spheres.
+  void prefetch_upcoming_links() const;
   // Sets sphere i's pending event: the earliest of its own events, its pairs
   // with the `count` spheres gathered, and the plate.
   void search(std::size_t i, const std::vector<std::int32_t>& gathered, std::size_t count);
@@ -186,6 +190,7 @@ class Simulation {
     Vec3 dv;
   };
   std::vector<std::int32_t> candidates_, partner_candidates_;
+  std::size_t upcoming_ = 0;  // the tree's runner-up when this step began: most often the next event
   std::vector<Approach> approaching_;
 };
 
