@@ -52,47 +52,36 @@ double plate_time(double t0, const Vec3& r, const Vec3& v, double R, const Plate
   return std::numeric_limits<double>::infinity();
 }
 
+// In the periodic cube (no walls, plate or gravity) every pair is taken
+// through its nearest image, by the rounding formula (the engine shifts by one
+// box at most); within the horizons checked a contact is always between
+// nearest images, the cube being at least three cells of a diameter wide.
 Contact brute_force_next_contact(const Simulation& sim, double horizon) {
   const double t0 = sim.time();
   const auto r = sim.positions_at(t0);
   const auto v = sim.velocities_at(t0);
   const auto& ps = sim.particles();
   const double L = sim.scene().box;
+  const bool periodic = sim.scene().container == Container::periodic_gas;
   Contact best;
   const auto consider = [&](double tau, EventKind kind, std::size_t a, std::size_t b) {
     if (t0 + tau < best.time) best = {t0 + tau, kind, a, b};
   };
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const double R = ps[i].radius;
-    for (std::size_t j = i + 1; j < ps.size(); ++j)
-      consider(pair_time(r[i] - r[j], v[i] - v[j], R + ps[j].radius), EventKind::pair, i, j);
+    for (std::size_t j = i + 1; j < ps.size(); ++j) {
+      Vec3 dr = r[i] - r[j];
+      if (periodic)
+        for (int k = 0; k < 3; ++k) dr[k] -= L * std::round(dr[k] / L);
+      consider(pair_time(dr, v[i] - v[j], R + ps[j].radius), EventKind::pair, i, j);
+    }
+    if (periodic) continue;
     for (int axis = 0; axis < 2; ++axis) {
       if (v[i][axis] < 0.0) consider((r[i][axis] - R) / -v[i][axis], EventKind::side_wall, i, i);
       if (v[i][axis] > 0.0) consider((L - R - r[i][axis]) / v[i][axis], EventKind::side_wall, i, i);
     }
     consider(plate_time(t0, r[i], v[i], R, sim.drive(), std::min(horizon, best.time - t0)), EventKind::plate, i, i);
   }
-  return best;
-}
-
-// The periodic cube (no walls, plate or gravity): every pair through its nearest
-// image, by the rounding formula (the engine shifts by one box at most). Within
-// the horizons checked, a contact is always between nearest images: the cube is
-// at least three cells of a diameter wide.
-Contact brute_force_next_gas_contact(const Simulation& sim, double /*horizon*/) {
-  const double t0 = sim.time();
-  const auto r = sim.positions_at(t0);
-  const auto v = sim.velocities_at(t0);
-  const auto& ps = sim.particles();
-  const double L = sim.scene().box;
-  Contact best;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    for (std::size_t j = i + 1; j < ps.size(); ++j) {
-      Vec3 dr = r[i] - r[j];
-      for (int k = 0; k < 3; ++k) dr[k] -= L * std::round(dr[k] / L);
-      const double tau = pair_time(dr, v[i] - v[j], ps[i].radius + ps[j].radius);
-      if (t0 + tau < best.time) best = {t0 + tau, EventKind::pair, i, j};
-    }
   return best;
 }
 
@@ -112,11 +101,10 @@ Contact engine_next_contact(Simulation& sim) {
   }
 }
 
-void check_against_brute_force(Simulation& sim, int contacts,
-                               Contact (*brute_force)(const Simulation&, double) = brute_force_next_contact) {
+void check_against_brute_force(Simulation& sim, int contacts) {
   for (int k = 0; k < contacts; ++k) {
     const Contact engine = engine_next_contact(sim);
-    const Contact oracle = brute_force(sim, engine.time - sim.time() + 1.0);
+    const Contact oracle = brute_force_next_contact(sim, engine.time - sim.time() + 1.0);
     ASSERT_NEAR(engine.time, oracle.time, 1e-9) << "contact " << k << ": engine " << to_string(engine.kind)
                                                 << " of " << engine.a << " vs brute force " << to_string(oracle.kind) << " of " << oracle.a;
     ASSERT_EQ(engine.kind, oracle.kind) << "contact " << k;
@@ -170,7 +158,7 @@ TEST(EngineOracle, NextContactEqualsBruteForceInThePeriodicGas) {
     gas.scene.min_cell_side = cell_side;
     Simulation sim(gas.scene, gas.particles);
     EXPECT_EQ(sim.grid().cells(), cell_side == 0.0 ? 216u : 27u);
-    check_against_brute_force(sim, 2000, brute_force_next_gas_contact);
+    check_against_brute_force(sim, 2000);
     EXPECT_GT(sim.counts().cell_cross, 100u) << "cells of " << cell_side;
   }
 }
