@@ -65,13 +65,19 @@ set_tests_properties(citation_version PROPERTIES LABELS "fast;sanitize")
 
 # make verify recomputes every summary, verdict and the report from the
 # committed data with these drivers; the test checks that it passes the
-# committed tree and fails on a changed verdict and a changed report.
+# committed tree and fails on a changed verdict and a changed report. The
+# sanitizer build runs the first part alone (the drivers over every committed
+# result, about six minutes there): the second repeats it on a changed copy,
+# which tests the script, not the compiled code.
 set(verify_drivers fig1 fig4 cost_error one_ball ${GRANULAR_SWEEP_CLAIMS} ${GRANULAR_DERIVED_CLAIMS} report same_result
     paper_tex)
 add_dependencies(all_tests ${verify_drivers})
 add_test(NAME verify_detects_a_changed_result
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(verify_detects_a_changed_result PROPERTIES LABELS "fast;sanitize")
+set_tests_properties(verify_detects_a_changed_result PROPERTIES LABELS fast)
+add_test(NAME verify_passes_the_committed_tree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} clean)
+set_tests_properties(verify_passes_the_committed_tree PROPERTIES LABELS sanitize)
 
 # make compare (experiments/compare.cpp) on a copy of the committed tree and on
 # one with a changed wavelength and verdict.

@@ -3,11 +3,16 @@
 # the committed tree (configs, data, paper, scripts) to a scratch folder
 # outside git, where scripts/verify must pass; then changes one verdict cell
 # of Figure 2 and one number of the report, and it must fail naming each file.
+# With `clean`, only the first part: the drivers over every committed result,
+# which is what the sanitizer build needs of it (each pass takes about six
+# minutes there, and the second proves nothing a compiler could change).
 #
-#   tests/check_verify.sh SOURCE_DIR BUILD_DIR   (CTest: verify_detects_a_changed_result)
+#   tests/check_verify.sh SOURCE_DIR BUILD_DIR [clean]
+#   (CTest: verify_detects_a_changed_result; verify_passes_the_committed_tree)
 set -euo pipefail
 source_dir=$(cd "$1" && pwd)
 build_dir=$(cd "$2" && pwd)
+mode=${3:-full}
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cd "$source_dir"
@@ -21,6 +26,10 @@ if ! "$scratch/scripts/verify" "$build_dir" > "$scratch/clean.log" 2>&1; then
   cat "$scratch/clean.log"
   echo "check_verify: verify fails on the committed tree itself"
   exit 1
+fi
+if [ "$mode" = clean ]; then
+  echo "check_verify: verify passes the committed tree"
+  exit 0
 fi
 
 # One verdict flipped, one figure of the report changed.
