@@ -11,10 +11,7 @@ bool row_recorded(const CsvTable& summary, std::size_t row) {
 
 double row_depth(const CsvTable& summary, std::size_t row) {
   if (summary.has("depth")) return summary.number(row, "depth");
-  Scene panel;
-  panel.particles = static_cast<std::int64_t>(summary.number(row, "particles"));
-  panel.box = summary.number(row, "box");
-  return panel.depth();
+  return layer_depth(static_cast<std::int64_t>(summary.number(row, "particles")), summary.number(row, "box"));
 }
 
 std::map<double, RecordedWavelength> recorded_wavelengths(const Sweep& sweep, const CsvTable& summary,
