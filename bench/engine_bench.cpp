@@ -110,8 +110,7 @@ void run_pair_collisions(Simulation& sim, std::uint64_t collisions, double step)
 // cell_side: the grid's smallest cell side (0: the engine's own, the largest diameter).
 double time_gas(int per_side, double phi, double melt, double timed, double cell_side, double first_ns) {
   HardSphereGas gas = make_hard_sphere_gas(per_side, phi, 1.0, 1);
-  gas.scene.min_cell_side = cell_side;
-  gas.scene.validate();
+  gas.scene.min_cell_side = cell_side;  // checked by the Simulation's scene validation
   const auto n = static_cast<double>(gas.particles.size());
   Simulation sim(gas.scene, gas.particles);
   const double z_cs = reference::carnahan_starling_compressibility_factor(phi);
@@ -206,7 +205,14 @@ int main(int argc, char** argv) {
   app.add_option("--chains", chains, "with --memory: independent chases in flight")->check(CLI::Range(1, 64));
   CLI11_PARSE(app, argc, argv);
   if (memory) return memory_table(chains);
-  if (gas) return gas_table(sides, sweep, phi, melt, timed, cell_side);
+  if (gas) {
+    try {
+      return gas_table(sides, sweep, phi, melt, timed, cell_side);
+    } catch (const SceneError& e) {  // --cell-side beyond a third of the cube
+      std::fprintf(stderr, "engine_bench: %s\n", e.what());
+      return 2;
+    }
+  }
   std::vector<std::pair<std::string, Scene>> runs;
   for (const std::string& file : scenes) runs.emplace_back(std::filesystem::path(file).stem().string(), load_scene(file));
   if (sweep) {
