@@ -21,7 +21,7 @@ claim_driver = $(word 1,$(subst :, ,$(1)))
 claim_target = $(word 2,$(subst :, ,$(1)))
 claim_figure = $(word 3,$(subst :, ,$(1)))
 
-.PHONY: build deps drivers test verify figures compare paper fig4-run fig1-quick-panels test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep bench-memory all quick fig1 fig1-quick fig2-quick cost-error fig4 fig4-quick one-ball report clean
+.PHONY: build deps drivers test verify figures compare paper fig4-run fig1-quick-panels test-slow test-clang test-sanitize compare-compilers bench bench-sweep bench-scenes bench-b bench-gas bench-gas-sweep bench-gas-sectors bench-memory all quick fig1 fig1-quick fig2-quick cost-error fig4 fig4-quick one-ball report clean
 
 build: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
@@ -269,6 +269,13 @@ bench-gas: build
 
 bench-gas-sweep: build
 	cd $(BUILD) && bench/engine_bench --gas --sweep $(BENCH_FLAGS)
+
+# The floor of an event order local in space (minutes): 10^6 spheres as 94
+# cubes of 22^3 taking turns, W mean free times each, beside one cube of 10^6
+# in time order and one of 22^3 alone (bench/PERFORMANCE.md).
+bench-gas-sectors: build
+	cd $(BUILD) && for w in 0.01 0.1 1; do \
+	  bench/engine_bench --gas --side 22 --sectors 94 --window $$w --melt 20 --timed 5 $(BENCH_FLAGS) || exit 1; done
 
 # Nanoseconds per load from the caches and DRAM, one at a time and eight
 # (a minute): what an event whose data miss every cache pays.

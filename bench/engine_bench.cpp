@@ -21,7 +21,11 @@
 //                                --side S (repeatable): N = S^3 instead;
 //                                --cell-side A: cells at least A D wide, so
 //                                that the instructions per collision against
-//                                the candidates per search price a candidate
+//                                the candidates per search price a candidate;
+//                                --sectors K [--window W]: K cubes of S^3
+//                                taking turns, W mean free times each (the
+//                                floor of an event order local in space),
+//                                after one cube of as many in time order
 //   engine_bench --memory [--chains K]
 //                                nanoseconds per load of the machine's caches and
 //                                DRAM, dependent and K at a time
@@ -106,53 +110,98 @@ void run_pair_collisions(Simulation& sim, std::uint64_t collisions, double step)
   while (sim.counts().pair < target) sim.run_until(sim.time() + step);
 }
 
-// The gas of per_side^3 spheres at phi: melted, then timed; one line of the table.
-// cell_side: the grid's smallest cell side (0: the engine's own, the largest diameter).
-double time_gas(int per_side, double phi, double melt, double timed, double cell_side, double first_ns) {
-  HardSphereGas gas = make_hard_sphere_gas(per_side, phi, 1.0, 1);
-  gas.scene.min_cell_side = cell_side;  // checked by the Simulation's scene validation
-  const auto n = static_cast<double>(gas.particles.size());
-  Simulation sim(gas.scene, gas.particles);
+std::uint64_t pair_collisions(const std::vector<Simulation>& sims) {
+  std::uint64_t sum = 0;
+  for (const Simulation& sim : sims) sum += sim.counts().pair;
+  return sum;
+}
+
+// The gas of sectors x per_side^3 spheres at phi, melted, then timed; one line of
+// the table. With one sector it is one periodic cube, its events in time order.
+// With more, each sector is a periodic cube of its own (its own seed and state),
+// and they take turns, each advanced `window` mean free times before the next:
+// the ideal of an event loop whose order is local in space (sectors of a large
+// box advanced through short windows of time), without the exchanges at the
+// sectors' borders that such a loop must add. Its cost per collision at 10^6
+// spheres is the floor of that loop's. cell_side: the grid's smallest cell side
+// (0: the engine's own, the largest diameter).
+double time_gas(int per_side, int sectors, double window, double phi, double melt, double timed, double cell_side,
+                double first_ns) {
+  std::vector<Simulation> sims;
+  sims.reserve(static_cast<std::size_t>(sectors));
+  for (int k = 0; k < sectors; ++k) {
+    HardSphereGas gas = make_hard_sphere_gas(per_side, phi, 1.0, static_cast<std::uint64_t>(k + 1));
+    gas.scene.min_cell_side = cell_side;  // checked by the Simulation's scene validation
+    sims.emplace_back(gas.scene, gas.particles);
+  }
+  const auto per_sector = static_cast<double>(sims.front().particles().size());
+  const double n = per_sector * sectors;
   const double z_cs = reference::carnahan_starling_compressibility_factor(phi);
   // Enskog's collision rate per sphere at T = 1 (pair collisions per unit time, each counted once per sphere).
   const double rate = 4.0 * (6.0 * phi / pi) * std::sqrt(pi) * reference::carnahan_starling_contact_value(phi);
-  const double step = 0.1 / rate;
-  run_pair_collisions(sim, static_cast<std::uint64_t>(0.5 * melt * n), step);
-  const EventCounts before = sim.counts();
-  const std::uint64_t searches0 = sim.searches();
-  const double t0 = sim.time(), w0 = sim.diagnostics().pair_virial;
+  for (Simulation& sim : sims)
+    run_pair_collisions(sim, static_cast<std::uint64_t>(0.5 * melt * per_sector), 0.1 / rate);
+  EventCounts before;
+  std::uint64_t searches0 = 0;
+  std::vector<double> t0, w0;
+  for (const Simulation& sim : sims) {
+    before = before + sim.counts();
+    searches0 += sim.searches();
+    t0.push_back(sim.time());
+    w0.push_back(sim.diagnostics().pair_virial);
+  }
+  const std::uint64_t target = pair_collisions(sims) + static_cast<std::uint64_t>(0.5 * timed * n);
   const auto start = std::chrono::steady_clock::now();
-  run_pair_collisions(sim, static_cast<std::uint64_t>(0.5 * timed * n), step);
+  while (pair_collisions(sims) < target)
+    for (Simulation& sim : sims) sim.run_until(sim.time() + window / rate);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const EventCounts c = sim.counts() - before;
-  // Z = p / (n k T) = 1 + sum(r_12 . J_1) / (3 N T t), T = 1 (elastic: it stays 1).
-  const double z = 1.0 + (sim.diagnostics().pair_virial - w0) / (3.0 * n * (sim.time() - t0));
+  EventCounts after;
+  std::uint64_t searches = 0;
+  // Z = p / (n k T) = 1 + sum(r_12 . J_1) / (3 N T t), T = 1 (elastic: it stays 1); over the sectors, the mean.
+  double z = 1.0;
+  for (std::size_t k = 0; k < sims.size(); ++k) {
+    after = after + sims[k].counts();
+    searches += sims[k].searches();
+    z += (sims[k].diagnostics().pair_virial - w0[k]) / (3.0 * n * (sims[k].time() - t0[k]));
+  }
+  const EventCounts c = after - before;
   const double ns = 1e9 * wall / static_cast<double>(c.pair);
   // A search takes the spheres of 27 cells: on average 27 N / cells of them.
-  const double searches = static_cast<double>(sim.searches() - searches0) / static_cast<double>(c.pair);
-  const double candidates = 27.0 * n / static_cast<double>(sim.grid().cells());
-  std::printf("%-10s %8.0f %5.3f %12.4g %10.4g %10.4g %10.4g %10.4g %9.1f %6.3f %6.3f %7.2f %11.3f %11.2f\n", "gas",
-              n, phi, c.pair / wall, c.all() / wall, c.cell_cross / wall, c.stale / wall, c.recheck / wall, ns, z,
-              z_cs, first_ns > 0.0 ? ns / first_ns : 1.0, searches, candidates);
+  const double per_collision = static_cast<double>(searches - searches0) / static_cast<double>(c.pair);
+  const double candidates = 27.0 * per_sector / static_cast<double>(sims.front().grid().cells());
+  const std::string name = sectors == 1 ? "gas" : std::to_string(sectors) + "x" + std::to_string(per_side) + "^3";
+  std::printf("%-10s %8.0f %5.3f %12.4g %10.4g %10.4g %10.4g %10.4g %9.1f %6.3f %6.3f %7.2f %11.3f %11.2f\n",
+              name.c_str(), n, phi, c.pair / wall, c.all() / wall, c.cell_cross / wall, c.stale / wall,
+              c.recheck / wall, ns, z, z_cs, first_ns > 0.0 ? ns / first_ns : 1.0, per_collision, candidates);
   std::fflush(stdout);
   return ns;
 }
 
-int gas_table(std::vector<int> sides, bool sweep, double phi, double melt, double timed, double cell_side) {
+int gas_table(std::vector<int> sides, bool sweep, int sectors, double window, double phi, double melt, double timed,
+              double cell_side) {
   std::printf("engine_bench --gas, commit %s, %s, %s\n", build_commit().c_str(), machine_class().c_str(),
               utc_timestamp().c_str());
   std::printf("elastic hard spheres in the periodic cube, melted %g collisions per sphere, timed over %g; Z = p/(n kT) "
               "from the virial, Z_CS Carnahan-Starling's\n", melt, timed);
   if (cell_side > 0.0) std::printf("cells at least %g D a side\n", cell_side);
+  if (sectors > 1)
+    std::printf("the first row: one cube of about as many spheres, in time order; then %d independent cubes of S^3 "
+                "taking turns, %g mean free times each; the last: one cube of S^3 alone\n", sectors, window);
   std::printf("%-10s %8s %5s %12s %10s %10s %10s %10s %9s %6s %6s %7s %11s %11s\n", "workload", "N", "phi",
               "collisions/s", "events/s", "cross/s", "stale/s", "recheck/s", "ns/coll", "Z", "Z_CS", "ns/ns0",
               "search/coll", "cand/search");
   double first = 0.0;
   if (sides.empty()) sides = sweep ? std::vector<int>{22, 40, 46, 67, 100} : std::vector<int>{40};
+  if (sectors > 1) {  // the reference: one cube of the same number of spheres (to the nearest whole side)
+    const double total = static_cast<double>(sectors) * std::pow(sides.front(), 3);
+    first = time_gas(static_cast<int>(std::lround(std::cbrt(total))), 1, 0.1, phi, melt, timed, cell_side, 0.0);
+  }
   for (const int side : sides) {
-    const double ns = time_gas(side, phi, melt, timed, cell_side, first);
+    const double ns = time_gas(side, sectors, window, phi, melt, timed, cell_side, first);
     if (first == 0.0) first = ns;
   }
+  // One sector alone, its state in the caches throughout (as many collisions timed as in the rows above).
+  if (sectors > 1) time_gas(sides.front(), 1, 0.1, phi, melt, timed * sectors, cell_side, first);
   std::printf("peak memory: %.1f MiB\n", peak_memory_mib());
   return 0;
 }
@@ -197,6 +246,13 @@ int main(int argc, char** argv) {
   std::vector<int> sides;
   app.add_option("--side", sides, "with --gas: time N = S^3 spheres (repeatable)")->check(CLI::Range(4, 200));
   double cell_side = 0.0;
+  int sectors = 1;
+  double window = 0.1;
+  app.add_option("--sectors", sectors, "with --gas: K independent cubes of S^3 spheres taking turns (the ideal of an "
+                 "event order local in space), after one cube of as many spheres in time order")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--window", window, "with --sectors: mean free times a cube runs before the next takes its turn")
+      ->check(CLI::Range(1e-4, 1e3));
   app.add_option("--cell-side", cell_side, "with --gas: the grid's cells at least this wide (D; default the "
                  "largest diameter), to price a candidate of a search")->check(CLI::Range(1.0, 10.0));
   bool memory = false;
@@ -207,7 +263,7 @@ int main(int argc, char** argv) {
   if (memory) return memory_table(chains);
   if (gas) {
     try {
-      return gas_table(sides, sweep, phi, melt, timed, cell_side);
+      return gas_table(sides, sweep, sectors, window, phi, melt, timed, cell_side);
     } catch (const SceneError& e) {  // --cell-side beyond a third of the cube
       std::fprintf(stderr, "engine_bench: %s\n", e.what());
       return 2;

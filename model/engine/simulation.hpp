@@ -67,6 +67,11 @@ struct EventCounts {
     for (const Field& f : fields) d.*f.member = this->*f.member - earlier.*f.member;
     return d;
   }
+  [[nodiscard]] EventCounts operator+(const EventCounts& other) const {
+    EventCounts s;
+    for (const Field& f : fields) s.*f.member = this->*f.member + other.*f.member;
+    return s;
+  }
 };
 
 // What the regularisations did, and how deep any overlap was found at a contact.
