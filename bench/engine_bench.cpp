@@ -25,7 +25,9 @@
 //                                --sectors K [--window W]: K cubes of S^3
 //                                taking turns, W mean free times each (the
 //                                floor of an event order local in space),
-//                                after one cube of as many in time order
+//                                after one cube of as many in time order;
+//                                --numbering lattice|morton|random: the
+//                                spheres' order in memory, kept through the run
 //   engine_bench --memory [--chains K]
 //                                nanoseconds per load of the machine's caches and
 //                                DRAM, dependent and K at a time
@@ -37,11 +39,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "memory_latency.hpp"
 #include "model/engine/hard_sphere_gas.hpp"
 #include "model/engine/initial_condition.hpp"
+#include "model/engine/random.hpp"
 #include "model/run/checkpoint.hpp"
 #include "reference/hard_sphere_theory.hpp"
 #include "model/io/provenance.hpp"
@@ -110,6 +115,35 @@ void run_pair_collisions(Simulation& sim, std::uint64_t collisions, double step)
   while (sim.counts().pair < target) sim.run_until(sim.time() + step);
 }
 
+// The order in which the gas's spheres are numbered, which the run keeps: the
+// engine renumbers in cell order only every Simulation::reorder_interval (5
+// time units, about 140 collisions per sphere of the gas at phi = 0.45), after
+// any run of this bench has ended. "lattice": as built, the cell order of the
+// lattice's rows; "morton": along the Z curve of the lattice's sites, so that
+// neighbours in all three directions are mostly near in memory; "random": no
+// order, each candidate of a search in a line of its own.
+enum class Numbering { lattice, morton, random };
+
+void renumber(Particles& particles, int per_side, Numbering numbering) {
+  if (numbering == Numbering::random) {  // Fisher-Yates, with the engine's generator for reproducible bits
+    Random random(static_cast<std::uint64_t>(per_side));
+    for (std::size_t i = particles.size(); i-- > 1;)
+      std::swap(particles[i], particles[static_cast<std::size_t>(random.uniform() * static_cast<double>(i + 1))]);
+  }
+  if (numbering != Numbering::morton) return;
+  const double a = particles[1].position.z() - particles[0].position.z();  // the lattice's spacing
+  const auto code = [a](const Particle& p) {  // the bits of the site's three indices, interleaved
+    std::uint64_t c = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto site = static_cast<std::uint64_t>(std::floor(p.position[axis] / a));
+      for (int bit = 0; bit < 21; ++bit) c |= ((site >> bit) & 1U) << (3 * bit + axis);
+    }
+    return c;
+  };
+  std::stable_sort(particles.begin(), particles.end(),
+                   [&code](const Particle& p, const Particle& q) { return code(p) < code(q); });
+}
+
 std::uint64_t pair_collisions(const std::vector<Simulation>& sims) {
   std::uint64_t sum = 0;
   for (const Simulation& sim : sims) sum += sim.counts().pair;
@@ -125,13 +159,14 @@ std::uint64_t pair_collisions(const std::vector<Simulation>& sims) {
 // sectors' borders that such a loop must add. Its cost per collision at 10^6
 // spheres is the floor of that loop's. cell_side: the grid's smallest cell side
 // (0: the engine's own, the largest diameter).
-double time_gas(int per_side, int sectors, double window, double phi, double melt, double timed, double cell_side,
-                double first_ns) {
+double time_gas(int per_side, int sectors, double window, Numbering numbering, double phi, double melt, double timed,
+                double cell_side, double first_ns) {
   std::vector<Simulation> sims;
   sims.reserve(static_cast<std::size_t>(sectors));
   for (int k = 0; k < sectors; ++k) {
     HardSphereGas gas = make_hard_sphere_gas(per_side, phi, 1.0, static_cast<std::uint64_t>(k + 1));
     gas.scene.min_cell_side = cell_side;  // checked by the Simulation's scene validation
+    renumber(gas.particles, per_side, numbering);
     sims.emplace_back(gas.scene, gas.particles);
   }
   const auto per_sector = static_cast<double>(sims.front().particles().size());
@@ -177,13 +212,15 @@ double time_gas(int per_side, int sectors, double window, double phi, double mel
   return ns;
 }
 
-int gas_table(std::vector<int> sides, bool sweep, int sectors, double window, double phi, double melt, double timed,
-              double cell_side) {
+int gas_table(std::vector<int> sides, bool sweep, int sectors, double window, Numbering numbering, double phi,
+              double melt, double timed, double cell_side) {
   std::printf("engine_bench --gas, commit %s, %s, %s\n", build_commit().c_str(), machine_class().c_str(),
               utc_timestamp().c_str());
   std::printf("elastic hard spheres in the periodic cube, melted %g collisions per sphere, timed over %g; Z = p/(n kT) "
               "from the virial, Z_CS Carnahan-Starling's\n", melt, timed);
   if (cell_side > 0.0) std::printf("cells at least %g D a side\n", cell_side);
+  if (numbering != Numbering::lattice)
+    std::printf("spheres numbered %s\n", numbering == Numbering::morton ? "along the Z curve" : "at random");
   if (sectors > 1)
     std::printf("the first row: one cube of about as many spheres, in time order; then %d independent cubes of S^3 "
                 "taking turns, %g mean free times each; the last: one cube of S^3 alone\n", sectors, window);
@@ -194,14 +231,15 @@ int gas_table(std::vector<int> sides, bool sweep, int sectors, double window, do
   if (sides.empty()) sides = sweep ? std::vector<int>{22, 40, 46, 67, 100} : std::vector<int>{40};
   if (sectors > 1) {  // the reference: one cube of the same number of spheres (to the nearest whole side)
     const double total = static_cast<double>(sectors) * std::pow(sides.front(), 3);
-    first = time_gas(static_cast<int>(std::lround(std::cbrt(total))), 1, 0.1, phi, melt, timed, cell_side, 0.0);
+    first = time_gas(static_cast<int>(std::lround(std::cbrt(total))), 1, 0.1, numbering, phi, melt, timed, cell_side,
+                     0.0);
   }
   for (const int side : sides) {
-    const double ns = time_gas(side, sectors, window, phi, melt, timed, cell_side, first);
+    const double ns = time_gas(side, sectors, window, numbering, phi, melt, timed, cell_side, first);
     if (first == 0.0) first = ns;
   }
   // One sector alone, its state in the caches throughout (as many collisions timed as in the rows above).
-  if (sectors > 1) time_gas(sides.front(), 1, 0.1, phi, melt, timed * sectors, cell_side, first);
+  if (sectors > 1) time_gas(sides.front(), 1, 0.1, numbering, phi, melt, timed * sectors, cell_side, first);
   std::printf("peak memory: %.1f MiB\n", peak_memory_mib());
   return 0;
 }
@@ -253,6 +291,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   app.add_option("--window", window, "with --sectors: mean free times a cube runs before the next takes its turn")
       ->check(CLI::Range(1e-4, 1e3));
+  Numbering numbering = Numbering::lattice;
+  app.add_option("--numbering", numbering, "with --gas: the spheres' order in memory, kept through the run")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Numbering>{{"lattice", Numbering::lattice},
+                                                                           {"morton", Numbering::morton},
+                                                                           {"random", Numbering::random}}));
   app.add_option("--cell-side", cell_side, "with --gas: the grid's cells at least this wide (D; default the "
                  "largest diameter), to price a candidate of a search")->check(CLI::Range(1.0, 10.0));
   bool memory = false;
@@ -263,7 +306,7 @@ int main(int argc, char** argv) {
   if (memory) return memory_table(chains);
   if (gas) {
     try {
-      return gas_table(sides, sweep, sectors, window, phi, melt, timed, cell_side);
+      return gas_table(sides, sweep, sectors, window, numbering, phi, melt, timed, cell_side);
     } catch (const SceneError& e) {  // --cell-side beyond a third of the cube
       std::fprintf(stderr, "engine_bench: %s\n", e.what());
       return 2;
