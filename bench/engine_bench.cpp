@@ -25,7 +25,8 @@
 //                                --sectors K [--window W]: K cubes of S^3
 //                                taking turns, W mean free times each (the
 //                                floor of an event order local in space),
-//                                after one cube of as many in time order;
+//                                after one cube of as many in time order
+//                                and before one cube of S^3 alone;
 //                                --numbering lattice|morton|random: the
 //                                spheres' order in memory, kept through the run
 //   engine_bench --memory [--chains K]
@@ -42,6 +43,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <string>
 
 #include "memory_latency.hpp"
 #include "model/engine/hard_sphere_gas.hpp"
@@ -115,33 +117,48 @@ void run_pair_collisions(Simulation& sim, std::uint64_t collisions, double step)
   while (sim.counts().pair < target) sim.run_until(sim.time() + step);
 }
 
-// The order in which the gas's spheres are numbered, which the run keeps: the
-// engine renumbers in cell order only every Simulation::reorder_interval (5
-// time units, about 140 collisions per sphere of the gas at phi = 0.45), after
-// any run of this bench has ended. "lattice": as built, the cell order of the
-// lattice's rows; "morton": along the Z curve of the lattice's sites, so that
+// The order in which the gas's spheres are numbered. The engine renumbers in
+// cell order only every Simulation::reorder_interval (5 time units, about 140
+// collisions per sphere of the gas at phi = 0.45), so a run of 10^6 spheres
+// here keeps it throughout (only the row of one sector alone, timed over K times
+// as many collisions per sphere, lasts long enough to be renumbered).
+// "lattice": as built, the lattice's rows (z fastest, where the cell index runs
+// x fastest); "morton": along the Z curve of the lattice's sites, so that
 // neighbours in all three directions are mostly near in memory; "random": no
 // order, each candidate of a search in a line of its own.
 enum class Numbering { lattice, morton, random };
 
-void renumber(Particles& particles, int per_side, Numbering numbering) {
-  if (numbering == Numbering::random) {  // Fisher-Yates, with the engine's generator for reproducible bits
-    Random random(static_cast<std::uint64_t>(per_side));
-    for (std::size_t i = particles.size(); i-- > 1;)
-      std::swap(particles[i], particles[static_cast<std::size_t>(random.uniform() * static_cast<double>(i + 1))]);
-  }
-  if (numbering != Numbering::morton) return;
-  const double a = particles[1].position.z() - particles[0].position.z();  // the lattice's spacing
-  const auto code = [a](const Particle& p) {  // the bits of the site's three indices, interleaved
-    std::uint64_t c = 0;
-    for (int axis = 0; axis < 3; ++axis) {
-      const auto site = static_cast<std::uint64_t>(std::floor(p.position[axis] / a));
-      for (int bit = 0; bit < 21; ++bit) c |= ((site >> bit) & 1U) << (3 * bit + axis);
+// The bits of three indices interleaved: the place of a site along the Z curve.
+std::uint64_t morton_code(std::int32_t ix, std::int32_t iy, std::int32_t iz) {
+  std::uint64_t code = 0;
+  for (int bit = 0; bit < 21; ++bit)
+    code |= ((static_cast<std::uint64_t>(ix) >> bit & 1U) << (3 * bit)) |
+            ((static_cast<std::uint64_t>(iy) >> bit & 1U) << (3 * bit + 1)) |
+            ((static_cast<std::uint64_t>(iz) >> bit & 1U) << (3 * bit + 2));
+  return code;
+}
+
+// spacing: the lattice's; seed: the shuffle's.
+void renumber(Particles& particles, double spacing, std::uint64_t seed, Numbering numbering) {
+  switch (numbering) {
+    case Numbering::lattice:
+      return;
+    case Numbering::random: {  // Fisher-Yates, with the engine's generator for reproducible bits
+      Random random(seed);
+      for (std::size_t i = particles.size(); i-- > 1;)
+        std::swap(particles[i], particles[static_cast<std::size_t>(random.uniform() * static_cast<double>(i + 1))]);
+      return;
     }
-    return c;
-  };
-  std::stable_sort(particles.begin(), particles.end(),
-                   [&code](const Particle& p, const Particle& q) { return code(p) < code(q); });
+    case Numbering::morton: {
+      const auto site = [spacing](double x) { return static_cast<std::int32_t>(std::floor(x / spacing)); };
+      const auto code = [&site](const Particle& p) {
+        return morton_code(site(p.position.x()), site(p.position.y()), site(p.position.z()));
+      };
+      std::stable_sort(particles.begin(), particles.end(),
+                       [&code](const Particle& p, const Particle& q) { return code(p) < code(q); });
+      return;
+    }
+  }
 }
 
 std::uint64_t pair_collisions(const std::vector<Simulation>& sims) {
@@ -166,7 +183,7 @@ double time_gas(int per_side, int sectors, double window, Numbering numbering, d
   for (int k = 0; k < sectors; ++k) {
     HardSphereGas gas = make_hard_sphere_gas(per_side, phi, 1.0, static_cast<std::uint64_t>(k + 1));
     gas.scene.min_cell_side = cell_side;  // checked by the Simulation's scene validation
-    renumber(gas.particles, per_side, numbering);
+    renumber(gas.particles, gas.scene.box / per_side, 0x5eed0000U + static_cast<std::uint64_t>(k), numbering);
     sims.emplace_back(gas.scene, gas.particles);
   }
   const auto per_sector = static_cast<double>(sims.front().particles().size());
@@ -192,7 +209,8 @@ double time_gas(int per_side, int sectors, double window, Numbering numbering, d
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EventCounts after;
   std::uint64_t searches = 0;
-  // Z = p / (n k T) = 1 + sum(r_12 . J_1) / (3 N T t), T = 1 (elastic: it stays 1); over the sectors, the mean.
+  // Z = p / (n k T) = 1 + sum(r_12 . J_1) / (3 N T t), T = 1 (elastic: it stays 1); over the sectors, which
+  // all hold per_sector spheres, the mean of theirs.
   double z = 1.0;
   for (std::size_t k = 0; k < sims.size(); ++k) {
     after = after + sims[k].counts();
@@ -289,8 +307,10 @@ int main(int argc, char** argv) {
   app.add_option("--sectors", sectors, "with --gas: K independent cubes of S^3 spheres taking turns (the ideal of an "
                  "event order local in space), after one cube of as many spheres in time order")
       ->check(CLI::Range(1, 100000));
+  CLI::Option* sectors_option = app.get_option("--sectors");
   app.add_option("--window", window, "with --sectors: mean free times a cube runs before the next takes its turn")
-      ->check(CLI::Range(1e-4, 1e3));
+      ->check(CLI::Range(1e-4, 1e3))
+      ->needs(sectors_option);
   Numbering numbering = Numbering::lattice;
   app.add_option("--numbering", numbering, "with --gas: the spheres' order in memory, kept through the run")
       ->transform(CLI::CheckedTransformer(std::map<std::string, Numbering>{{"lattice", Numbering::lattice},
@@ -304,6 +324,10 @@ int main(int argc, char** argv) {
   app.add_option("--chains", chains, "with --memory: independent chases in flight")->check(CLI::Range(1, 64));
   CLI11_PARSE(app, argc, argv);
   if (memory) return memory_table(chains);
+  if (sectors > 1 && (sweep || sides.size() != 1)) {
+    std::fprintf(stderr, "engine_bench: --sectors takes one --side S (the cubes' size) and no --sweep\n");
+    return 2;
+  }
   if (gas) {
     try {
       return gas_table(sides, sweep, sectors, window, numbering, phi, melt, timed, cell_side);
