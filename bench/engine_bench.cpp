@@ -119,9 +119,10 @@ void run_pair_collisions(Simulation& sim, std::uint64_t collisions, double step)
 
 // The order in which the gas's spheres are numbered. The engine renumbers in
 // cell order only every Simulation::reorder_interval (5 time units, about 140
-// collisions per sphere of the gas at phi = 0.45), so a run of 10^6 spheres
-// here keeps it throughout (only the row of one sector alone, timed over K times
-// as many collisions per sphere, lasts long enough to be renumbered).
+// collisions per sphere of the gas at phi = 0.45), so a run of the default
+// lengths (--melt 20, --timed under 120) keeps it throughout; the row of one
+// sector alone, timed over K times as many collisions per sphere, lasts long
+// enough to be renumbered.
 // "lattice": as built, the lattice's rows (z fastest, where the cell index runs
 // x fastest); "morton": along the Z curve of the lattice's sites, so that
 // neighbours in all three directions are mostly near in memory; "random": no
