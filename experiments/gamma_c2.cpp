@@ -5,14 +5,16 @@
 // height of about 3.4A, so that 3.4A = gT^2/2, or Gamma_c2 = (2 pi)^2/6.8 ~
 // 5.81". No runs of its own: it reads the layer traces (the last 8 cycles of
 // each run) of the Figure 1 traced (ROOT/fig1/panel_*.trace.csv) and of the
-// points of the panel (f) and phase-diagram sweeps (ROOT/CLAIM/points/
-// NAME.trace.csv), and keeps those whose layer lands every other cycle, the
+// points of the panel (f), f/4 flight and phase-diagram sweeps (ROOT/CLAIM/
+// points/NAME.trace.csv; the f/4 flight's steps Gamma down from panel (e)'s,
+// experiments/f4_flight.cpp), and keeps those whose layer lands every other cycle, the
 // f/4 states (traced (e), (f) and (g); (h), at Gamma = 7, alternates two
 // flights of unequal height and so lands every cycle). The one-ball model's version of the same trajectory is in
 // data/one_ball; the simulated onset of the f/4 patterns is the phase
 // diagram's (experiments/phase_diagram.cpp).
 //
-// For every flight of the layer bottom (model/observe/layer_flight.hpp):
+// For every flight of the layer bottom, its apogee against the plate
+// (apogees_against_plate, model/observe/layer_flight.hpp):
 //   offset  the plate's phase at the apogee less 3/4, its lowest point
 //           (z_p = A sin 2 pi t/T), wrapped to [-1/2, 1/2) cycles: negative
 //           when the apogee comes before the plate's lowest point;
@@ -60,43 +62,14 @@ constexpr double kCenteredWithin = 0.1;     // T, |t_d - t_g| in the f/4 pattern
 constexpr double kF4Periods = 2.0;          // drive periods between collisions
 constexpr double kPeriodsWithin = 0.25;     // a trace is f/4 if its mean is this near 2
 
-// Mean and standard error of the mean (0 for one value).
-struct Estimate {
-  double mean = 0.0, error = 0.0;
-  std::size_t n = 0;
-};
-
-Estimate estimate(const std::vector<double>& x) {
-  Estimate e;
-  e.n = x.size();
-  if (x.empty()) return e;
-  for (const double v : x) e.mean += v;
-  e.mean /= static_cast<double>(x.size());
-  if (x.size() < 2) return e;
-  double ss = 0.0;
-  for (const double v : x) ss += (v - e.mean) * (v - e.mean);
-  e.error = std::sqrt(ss / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()));
-  return e;
-}
-
-// The plate's phase (t/T mod 1) at time t, from the nearest sample at or before it.
-double plate_phase_at(const LayerTrace& tr, double t) {
-  const auto it = std::upper_bound(tr.time.begin(), tr.time.end(), t);
-  const std::size_t m = it == tr.time.begin() ? 0 : static_cast<std::size_t>(it - tr.time.begin()) - 1;
-  const double phase = tr.phase[m] + (t - tr.time[m]) / tr.period;
-  return phase - std::floor(phase);
-}
-
-// The flights of one Gamma: offsets and heights, one per flight.
-struct Flights {
-  std::vector<double> offset, height;
-};
+// The apogees of every flight traced at one Gamma.
+using Apogees = std::vector<ApogeeAgainstPlate>;
 
 struct TracedRun {
   std::string name, pattern;
   double gamma = 0.0, core_hours = 0.0, periods = 0.0;
-  Estimate offset, height, td_minus_tg;
-  double td = 0.0, tg = 0.0;  // means over the flights, T
+  ApogeeSummary apogee;
+  FlightSummary flight;
 };
 
 bool patterned(const std::string& c) { return c == "squares" || c == "stripes" || c == "hexagons"; }
@@ -106,7 +79,7 @@ struct Source {
   std::string summary, name_column, trace_prefix, label;  // label: how its runs are named in the tables
 };
 
-void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, std::map<double, Flights>& by_gamma) {
+void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, std::map<double, Apogees>& by_gamma) {
   if (!std::filesystem::exists(source.summary)) return;
   const CsvTable runs = CsvTable::read(source.summary);
   for (std::size_t r = 0; r < runs.rows(); ++r) {
@@ -123,17 +96,10 @@ void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, std::map<
     p.gamma = std::round(tr.gamma() * 1e4) / 1e4;
     p.core_hours = runs.has("core_hours") ? runs.number(r, "core_hours") : runs.number(r, "wall_s") / 3600.0;
     p.periods = s.periods_between_collisions;
-    std::vector<double> offset, height;
-    for (const LayerFlight& f : flights) {
-      const double u = plate_phase_at(tr, f.t_apogee) - 0.75;
-      offset.push_back(u - std::floor(u + 0.5));
-      height.push_back(f.apogee_height / tr.amplitude + 1.0);
-    }
-    p.offset = estimate(offset), p.height = estimate(height), p.td = s.td_mean, p.tg = s.tg_mean;
-    p.td_minus_tg = {s.td_minus_tg, s.td_minus_tg_error, s.flights};
-    Flights& g = by_gamma[p.gamma];
-    g.offset.insert(g.offset.end(), offset.begin(), offset.end());
-    g.height.insert(g.height.end(), height.begin(), height.end());
+    const Apogees apogees = apogees_against_plate(flights, tr.time, tr.phase, tr.period, tr.amplitude);
+    p.apogee = summarize_apogees(apogees), p.flight = s;
+    Apogees& g = by_gamma[p.gamma];
+    g.insert(g.end(), apogees.begin(), apogees.end());
     traced.push_back(p);
   }
 }
@@ -151,9 +117,10 @@ int main(int argc, char** argv) {
     // writes their traces).
     const std::vector<Source> sources = {{root + "/fig1/summary.csv", "panel", root + "/fig1/panel_", "panel "},
                                          {root + "/panel_f/summary.csv", "point", root + "/panel_f/points/", "panel_f "},
+                                         {root + "/f4_flight/summary.csv", "point", root + "/f4_flight/points/", "f4_flight "},
                                          {root + "/phase_diagram/summary.csv", "point", root + "/phase_diagram/points/", "phase_diagram "}};
     std::vector<TracedRun> traced;
-    std::map<double, Flights> by_gamma;
+    std::map<double, Apogees> by_gamma;
     for (const Source& source : sources) add_f4_runs(source, traced, by_gamma);
     if (traced.empty()) throw std::runtime_error("no layer trace under " + root + " lands every other cycle");
     std::sort(traced.begin(), traced.end(), [](const TracedRun& a, const TracedRun& b) { return a.gamma < b.gamma; });
@@ -170,20 +137,20 @@ int main(int argc, char** argv) {
                 "height (A)", "t_d/T", "t_g/T");
     for (const TracedRun& p : traced) {
       core_hours += p.core_hours;
-      used << p.name << ',' << fixed(p.gamma, 4) << ',' << p.pattern << ',' << p.offset.n << ','
-           << fixed(p.periods, 4) << ',' << fixed(p.offset.mean, 5) << ',' << fixed(p.offset.error, 5) << ','
-           << fixed(p.height.mean, 4) << ',' << fixed(p.height.error, 4) << ',' << fixed(p.td, 5) << ','
-           << fixed(p.tg, 5) << ',' << fixed(p.td_minus_tg.mean, 5) << ',' << fixed(p.td_minus_tg.error, 5)
+      used << p.name << ',' << fixed(p.gamma, 4) << ',' << p.pattern << ',' << p.apogee.apogees << ','
+           << fixed(p.periods, 4) << ',' << fixed(p.apogee.offset, 5) << ',' << fixed(p.apogee.offset_error, 5) << ','
+           << fixed(p.apogee.height, 4) << ',' << fixed(p.apogee.height_error, 4) << ',' << fixed(p.flight.td_mean, 5) << ','
+           << fixed(p.flight.tg_mean, 5) << ',' << fixed(p.flight.td_minus_tg, 5) << ',' << fixed(p.flight.td_minus_tg_error, 5)
            << ',' << number_or_empty(p.core_hours) << '\n';
       std::printf("%-16s %6.3f %-10s %7zu %+8.4f+-%.4f %8.3f+-%.3f %8.4f %8.4f\n", p.name.c_str(), p.gamma,
-                  p.pattern.c_str(), p.offset.n, p.offset.mean, p.offset.error, p.height.mean, p.height.error,
-                  p.td, p.tg);
+                  p.pattern.c_str(), p.apogee.apogees, p.apogee.offset, p.apogee.offset_error, p.apogee.height, p.apogee.height_error,
+                  p.flight.td_mean, p.flight.tg_mean);
     }
     std::filesystem::create_directories(root + "/gamma_c2");
     write_text_atomically(root + "/gamma_c2/summary.csv", used.str());
 
     // The sign change of the pooled offset, lowest Gamma first.
-    std::vector<std::pair<double, Flights>> gammas(by_gamma.begin(), by_gamma.end());
+    std::vector<std::pair<double, Apogees>> gammas(by_gamma.begin(), by_gamma.end());
     std::ostringstream v;
     v << "# the f/4 marginal trajectory in the simulation (experiments/gamma_c2.cpp): Gamma dimensionless, heights "
          "in A; tolerance 5 % of the paper's value; cost in core-hours (the Figure 1 runs whose traces it reads)\n"
@@ -200,19 +167,18 @@ int main(int argc, char** argv) {
     };
     bool bracketed = false;
     for (std::size_t i = 0; i + 1 < gammas.size() && !bracketed; ++i) {
-      const Estimate o1 = estimate(gammas[i].second.offset), o2 = estimate(gammas[i + 1].second.offset);
-      if (!(o1.mean < 0.0 && o2.mean >= 0.0) && !(o1.mean > 0.0 && o2.mean <= 0.0)) continue;
+      const ApogeeSummary a1 = summarize_apogees(gammas[i].second), a2 = summarize_apogees(gammas[i + 1].second);
+      if (!(a1.offset < 0.0 && a2.offset >= 0.0) && !(a1.offset > 0.0 && a2.offset <= 0.0)) continue;
       bracketed = true;
-      const double g1 = gammas[i].first, g2 = gammas[i + 1].first, dg = g2 - g1, den = o1.mean - o2.mean;
-      const double w = o1.mean / den;  // 0 at g1, 1 at g2
+      const double g1 = gammas[i].first, g2 = gammas[i + 1].first, dg = g2 - g1, den = a1.offset - a2.offset;
+      const double w = a1.offset / den;  // 0 at g1, 1 at g2
       const double gamma = g1 + w * dg;
-      const double d1 = dg * -o2.mean / (den * den), d2 = dg * o1.mean / (den * den);
-      const double gamma_error = std::hypot(d1 * o1.error, d2 * o2.error);
-      const Estimate h1 = estimate(gammas[i].second.height), h2 = estimate(gammas[i + 1].second.height);
-      const double h = h1.mean + w * (h2.mean - h1.mean);
+      const double d1 = dg * -a2.offset / (den * den), d2 = dg * a1.offset / (den * den);
+      const double gamma_error = std::hypot(d1 * a1.offset_error, d2 * a2.offset_error);
+      const double h = a1.height + w * (a2.height - a1.height);
       const double h_error =
-          std::sqrt(std::pow((1.0 - w) * h1.error, 2) + std::pow(w * h2.error, 2) +
-                    std::pow((h2.mean - h1.mean) * gamma_error / dg, 2));
+          std::sqrt(std::pow((1.0 - w) * a1.height_error, 2) + std::pow(w * a2.height_error, 2) +
+                    std::pow((a2.height - a1.height) * gamma_error / dg, 2));
       const double derived = 4.0 * pi * pi / (2.0 * h), derived_error = derived * h_error / h;
       const std::string between = "between Gamma = " + fixed(g1, 2) + " and " + fixed(g2, 2);
       row("the marginal Gamma (apogee at the plate's lowest point) " + between, kPaperGammaC2, fixed(gamma, 3),
@@ -227,11 +193,11 @@ int main(int argc, char** argv) {
       std::size_t nearest = 0;
       double lowest = 0.5, highest = -0.5;
       for (std::size_t i = 0; i < gammas.size(); ++i) {
-        const double o = estimate(gammas[i].second.offset).mean;
+        const double o = summarize_apogees(gammas[i].second).offset;
         lowest = std::min(lowest, o), highest = std::max(highest, o);
-        if (std::abs(o) < std::abs(estimate(gammas[nearest].second.offset).mean)) nearest = i;
+        if (std::abs(o) < std::abs(summarize_apogees(gammas[nearest].second).offset)) nearest = i;
       }
-      const Estimate h = estimate(gammas[nearest].second.height);
+      const ApogeeSummary h = summarize_apogees(gammas[nearest].second);
       const std::string ours = "no sign change: offset " + fixed(lowest, 3) + " to " + fixed(highest, 3) +
                                " cycles over Gamma = " + fixed(gammas.front().first, 2) + " to " +
                                fixed(gammas.back().first, 2) + "; nearest at Gamma = " +
@@ -239,23 +205,23 @@ int main(int argc, char** argv) {
       row("the marginal Gamma (apogee at the plate's lowest point)", kPaperGammaC2, ours, "",
           fixed(kTolerance * kPaperGammaC2, 3), "not yet decided");
       row("the bottom's apogee height there (A)", kPaperHeight,
-          "at the nearest: " + fixed(h.mean, 3), fixed(h.error, 3), fixed(kTolerance * kPaperHeight, 3),
+          "at the nearest: " + fixed(h.height, 3), fixed(h.height_error, 3), fixed(kTolerance * kPaperHeight, 3),
           "not yet decided");
       row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height", kPaperGammaC2,
-          "at the nearest: " + fixed(4.0 * pi * pi / (2.0 * h.mean), 3), "", fixed(kTolerance * kPaperGammaC2, 3),
+          "at the nearest: " + fixed(4.0 * pi * pi / (2.0 * h.height), 3), "", fixed(kTolerance * kPaperGammaC2, 3),
           "not yet decided");
     }
     // The mechanism: flat layers decay longer than they grow; patterns centre the apogee.
     for (const TracedRun& p : traced) {
       const std::string where = p.name + "; Gamma = " + fixed(p.gamma, 2) + "; " + p.pattern;
       if (p.pattern == "flat")
-        v << "t_d > t_g in the flat f/4 layer: " << where << ",yes,t_d - t_g = " << fixed(p.td_minus_tg.mean, 4)
-          << " T," << fixed(p.td_minus_tg.error, 4) << ",above twice its error,"
-          << (p.td_minus_tg.mean > 2.0 * p.td_minus_tg.error ? "agrees" : "differs") << ',' << p.core_hours << '\n';
+        v << "t_d > t_g in the flat f/4 layer: " << where << ",yes,t_d - t_g = " << fixed(p.flight.td_minus_tg, 4)
+          << " T," << fixed(p.flight.td_minus_tg_error, 4) << ",above twice its error,"
+          << (p.flight.td_minus_tg > 2.0 * p.flight.td_minus_tg_error ? "agrees" : "differs") << ',' << p.core_hours << '\n';
       else if (patterned(p.pattern))
-        v << "t_d = t_g in the f/4 patterns: " << where << ",yes,t_d - t_g = " << fixed(p.td_minus_tg.mean, 4)
-          << " T," << fixed(p.td_minus_tg.error, 4) << ',' << fixed(kCenteredWithin, 2) << " T,"
-          << (std::abs(p.td_minus_tg.mean) <= kCenteredWithin ? "agrees" : "differs") << ',' << p.core_hours
+        v << "t_d = t_g in the f/4 patterns: " << where << ",yes,t_d - t_g = " << fixed(p.flight.td_minus_tg, 4)
+          << " T," << fixed(p.flight.td_minus_tg_error, 4) << ',' << fixed(kCenteredWithin, 2) << " T,"
+          << (std::abs(p.flight.td_minus_tg) <= kCenteredWithin ? "agrees" : "differs") << ',' << p.core_hours
           << '\n';
     }
     write_text_atomically(root + "/gamma_c2/verdict.csv", v.str());

@@ -215,6 +215,73 @@ TEST(LayerFlight, InelasticBallAtGamma6LandsEveryOtherCycle) {
   EXPECT_NEAR(sum.td_mean, (ref[1].apogee_time - ref[0].landing) / T, 1.0 / samples_per_cycle);
 }
 
+// The apogees against the plate's cycle on the same ball: the plate's phase is
+// t/T mod 1, so each offset is that of the ball's own apogee time, exact to
+// round-off, and its height the closed-form apogee over A, from the lowest point.
+TEST(LayerFlight, ApogeesAgainstThePlateAreTheBallsOwnPhasesAndHeights) {
+  const double T = std::sqrt(5.42) / 0.84;
+  const InelasticBall b = inelastic_ball(6.0, T, 17.0 * T);
+  const Series s = sample(b, 16, 0.81);
+  std::vector<double> phase;
+  for (const double t : s.t) phase.push_back(t / T - std::floor(t / T));
+  const std::vector<LayerFlight> flights = layer_flights(s.t, s.bottom, s.plate);
+  const std::vector<ApogeeAgainstPlate> apogees = apogees_against_plate(flights, s.t, phase, T, b.A);
+  const std::vector<Flight> ref = landed(b, s);
+  ASSERT_EQ(apogees.size(), flights.size());
+  ASSERT_GE(apogees.size(), 5u);
+  for (std::size_t k = 0; k < apogees.size(); ++k) {
+    const double u = ref[k + 1].apogee_time / T - std::floor(ref[k + 1].apogee_time / T) - 0.75;
+    EXPECT_NEAR(apogees[k].offset, u - std::floor(u + 0.5), 1e-9) << "flight " << k;
+    EXPECT_GE(apogees[k].offset, -0.5);
+    EXPECT_LT(apogees[k].offset, 0.5);
+    EXPECT_NEAR(apogees[k].height, (ref[k + 1].apogee_height + b.A) / b.A, 1e-9) << "flight " << k;
+  }
+}
+
+// Hand-placed apogees on a two-sample series whose phase starts at 0.1 (T = 4):
+// the phase is carried from the last sample at or before the apogee (the first
+// one for an apogee before the series), and the offset wraps into [-1/2, 1/2).
+TEST(LayerFlight, ApogeeOffsetsWrapAroundThePlatesLowestPoint) {
+  const std::vector<double> times = {0.0, 1.0}, phase = {0.1, 0.35};
+  const double T = 4.0, A = 2.0;
+  const auto at = [](double t_apogee, double height) {
+    LayerFlight f;
+    f.t_apogee = t_apogee;
+    f.apogee_height = height;
+    return f;
+  };
+  const std::vector<LayerFlight> flights = {at(0.4, 0.0), at(3.0, 3.0), at(-1.0, -2.0), at(1.6, 1.0)};
+  const std::vector<ApogeeAgainstPlate> a = apogees_against_plate(flights, times, phase, T, A);
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_NEAR(a[0].offset, 0.45, 1e-12);   // phase 0.2: 0.05 past the lowest point of the cycle before
+  EXPECT_NEAR(a[1].offset, 0.1, 1e-12);    // phase 0.35 + 0.5 = 0.85
+  EXPECT_NEAR(a[2].offset, 0.1, 1e-12);    // phase 0.1 - 0.25, i.e. 0.85
+  EXPECT_NEAR(a[3].offset, -0.25, 1e-12);  // phase 0.5, a quarter cycle early
+  EXPECT_DOUBLE_EQ(a[0].height, 1.0);      // at the plate's mean position: A above its lowest
+  EXPECT_DOUBLE_EQ(a[1].height, 2.5);
+  EXPECT_DOUBLE_EQ(a[2].height, 0.0);      // at the plate's lowest point
+  EXPECT_DOUBLE_EQ(a[3].height, 1.5);
+  // Their means, and the standard errors: deviations (0.35, 0, 0, -0.35) and
+  // (-0.25, 1.25, -1.25, 0.25), over n - 1 = 3, the root over sqrt(4).
+  const ApogeeSummary sum = summarize_apogees(a);
+  EXPECT_EQ(sum.apogees, 4u);
+  EXPECT_NEAR(sum.offset, 0.1, 1e-12);
+  EXPECT_NEAR(sum.offset_error, std::sqrt(0.245 / 3.0) / 2.0, 1e-12);
+  EXPECT_NEAR(sum.height, 1.25, 1e-12);
+  EXPECT_NEAR(sum.height_error, std::sqrt(3.25 / 3.0) / 2.0, 1e-12);
+  const ApogeeSummary one = summarize_apogees(std::span(a).first(1)), none = summarize_apogees({});
+  EXPECT_EQ(one.offset_error, 0.0);
+  EXPECT_NEAR(one.offset, 0.45, 1e-12);
+  EXPECT_EQ(none.apogees, 0u);
+  EXPECT_EQ(none.height, 0.0);
+  const std::vector<double> one_phase = {0.1}, no_samples;
+  EXPECT_THROW(apogees_against_plate(flights, times, one_phase, T, A), std::invalid_argument);
+  EXPECT_THROW(apogees_against_plate(flights, no_samples, no_samples, T, A), std::invalid_argument);
+  EXPECT_THROW(apogees_against_plate(flights, times, phase, 0.0, A), std::invalid_argument);
+  EXPECT_THROW(apogees_against_plate(flights, times, phase, T, -1.0), std::invalid_argument);
+  EXPECT_THROW(apogees_against_plate(flights, times, phase, T, std::nan("")), std::invalid_argument);
+}
+
 TEST(LayerFlight, NoisyBottomGivesTheSameFlightsWithinDerivedBounds) {
   // Uniform noise of +-a on the layer bottom, as the percentile's jitter: a < delta,
   // so the ball at rest never leaves the contact band, and a << the flight gap.

@@ -1,5 +1,6 @@
 #include "model/observe/layer_flight.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -61,15 +62,15 @@ struct MeanStd {
   double mean = 0.0, std = 0.0;
 };
 
-template <class F>
-MeanStd mean_std(std::span<const LayerFlight> flights, F value) {
+template <class T, class F>
+MeanStd mean_std(std::span<const T> items, F value) {
   MeanStd r;
-  const double n = static_cast<double>(flights.size());
-  for (const LayerFlight& f : flights) r.mean += value(f);
+  const double n = static_cast<double>(items.size());
+  for (const T& f : items) r.mean += value(f);
   r.mean /= n;
-  if (flights.size() < 2) return r;
+  if (items.size() < 2) return r;
   double ss = 0.0;
-  for (const LayerFlight& f : flights) ss += (value(f) - r.mean) * (value(f) - r.mean);
+  for (const T& f : items) ss += (value(f) - r.mean) * (value(f) - r.mean);
   r.std = std::sqrt(ss / (n - 1.0));
   return r;
 }
@@ -161,6 +162,38 @@ FlightSummary summarize_flights(std::span<const LayerFlight> flights, double dri
   s.periods_std = per.std;
   s.apogee_height = mean_std(flights, [](const LayerFlight& f) { return f.apogee_height; }).mean;
   s.fall = mean_std(flights, [](const LayerFlight& f) { return f.fall; }).mean;
+  return s;
+}
+
+std::vector<ApogeeAgainstPlate> apogees_against_plate(std::span<const LayerFlight> flights,
+                                                      std::span<const double> times,
+                                                      std::span<const double> plate_phase, double drive_period,
+                                                      double amplitude) {
+  if (times.size() != plate_phase.size() || times.empty())
+    throw std::invalid_argument("apogees_against_plate: the times and the plate's phases must be as many, and some");
+  if (!std::isfinite(drive_period) || !(drive_period > 0.0) || !std::isfinite(amplitude) || !(amplitude > 0.0))
+    throw std::invalid_argument("apogees_against_plate: the drive period and the amplitude must be > 0");
+  std::vector<ApogeeAgainstPlate> out;
+  out.reserve(flights.size());
+  for (const LayerFlight& f : flights) {
+    const auto after = std::upper_bound(times.begin(), times.end(), f.t_apogee);
+    const std::size_t m = after == times.begin() ? 0 : static_cast<std::size_t>(after - times.begin()) - 1;
+    const double phase = plate_phase[m] + (f.t_apogee - times[m]) / drive_period;
+    const double u = phase - std::floor(phase) - 0.75;
+    out.push_back({u - std::floor(u + 0.5), f.apogee_height / amplitude + 1.0});
+  }
+  return out;
+}
+
+ApogeeSummary summarize_apogees(std::span<const ApogeeAgainstPlate> apogees) {
+  ApogeeSummary s;
+  s.apogees = apogees.size();
+  if (apogees.empty()) return s;
+  const double root_n = std::sqrt(static_cast<double>(apogees.size()));
+  const MeanStd offset = mean_std(apogees, [](const ApogeeAgainstPlate& a) { return a.offset; });
+  const MeanStd height = mean_std(apogees, [](const ApogeeAgainstPlate& a) { return a.height; });
+  s.offset = offset.mean, s.offset_error = offset.std / root_n;
+  s.height = height.mean, s.height_error = height.std / root_n;
   return s;
 }
 

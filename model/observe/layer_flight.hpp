@@ -124,4 +124,35 @@ struct FlightSummary {
 
 FlightSummary summarize_flights(std::span<const LayerFlight> flights, double drive_period);
 
+// Each flight's apogee against the plate's cycle, z_p = A sin(2 pi phase):
+// the paper's f/4 marginal trajectory is the one whose apogee comes at the
+// plate's lowest point, phase 3/4 ("Transitions"; experiments/gamma_c2.cpp).
+//   offset  the plate's phase at t_a less 3/4, wrapped to [-1/2, 1/2) drive
+//           cycles: negative when the apogee comes before the lowest point;
+//   height  the apogee above the plate's lowest position, (b_a + A) / A.
+// The plate's phase at t_a is that of the last sample at or before it (the
+// first sample if none is) advanced by (t_a - t_m) / T, so `plate_phase` is
+// the series' own phase column (t/T mod 1 in the runs' layer traces).
+// Throws std::invalid_argument if times and plate_phase differ in length or
+// are empty, or unless drive_period and amplitude are > 0 and finite.
+struct ApogeeAgainstPlate {
+  double offset = 0.0;  // drive cycles
+  double height = 0.0;  // A
+};
+
+std::vector<ApogeeAgainstPlate> apogees_against_plate(std::span<const LayerFlight> flights,
+                                                      std::span<const double> times,
+                                                      std::span<const double> plate_phase, double drive_period,
+                                                      double amplitude);
+
+// Their means and the standard errors of the means (sample standard
+// deviation over sqrt(n); 0 for one apogee; every field 0 for none).
+struct ApogeeSummary {
+  std::size_t apogees = 0;
+  double offset = 0.0, offset_error = 0.0;  // drive cycles
+  double height = 0.0, height_error = 0.0;  // A
+};
+
+ApogeeSummary summarize_apogees(std::span<const ApogeeAgainstPlate> apogees);
+
 }  // namespace granular
