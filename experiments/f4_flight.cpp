@@ -65,7 +65,7 @@ int verdict(const Sweep& sweep) {
   double core_hours = 0.0;
   std::optional<TracedFlight> at_5;
   std::optional<double> lowest_f4;
-  bool all_recorded = true;
+  bool all_recorded = t.rows() == sweep.points.size();  // every step has a row
   for (std::size_t r = 0; r < t.rows(); ++r) {
     const std::string name = t.cell(r, "point");
     core_hours += t.number(r, "core_hours");

@@ -19,9 +19,12 @@
 //           (z_p = A sin 2 pi t/T), wrapped to [-1/2, 1/2) cycles: negative
 //           when the apogee comes before the plate's lowest point;
 //   height  the apogee above the plate's lowest position, (b_a + A) / A.
-// Per Gamma (the traced at one Gamma pooled): the means and their standard
-// errors. The marginal trajectory lies where the mean offset changes sign
-// between two Gammas adjacent in the list, linear in Gamma between them;
+// Per box and Gamma (the traced at one Gamma in one box pooled): the means and
+// their standard errors. The bottom's flight depends on the box (at Gamma = 5
+// the apogee of L = 40 D is 0.035 cycles earlier and 0.19 A lower than panel
+// (e)'s in L = 100 D: experiments/f4_flight.cpp), so each box is judged apart,
+// the paper's 100 D first. The marginal trajectory lies where the mean offset
+// changes sign between two Gammas adjacent in a box's list, linear in Gamma between them;
 // its Gamma, its height h and (2 pi)^2 / (2 h/A), the paper's own step, are
 // judged against 5.81, 3.4 A and 5.81. Tolerance 5 % of the paper's value, as
 // for the one-ball model (experiments/one_ball.cpp says why). The uncertainty
@@ -42,6 +45,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -67,19 +71,23 @@ using Apogees = std::vector<ApogeeAgainstPlate>;
 
 struct TracedRun {
   std::string name, pattern;
-  double gamma = 0.0, core_hours = 0.0, periods = 0.0;
+  double gamma = 0.0, box = 0.0, core_hours = 0.0, periods = 0.0;  // box: L, D
   ApogeeSummary apogee;
   FlightSummary flight;
 };
 
 bool patterned(const std::string& c) { return c == "squares" || c == "stripes" || c == "hexagons"; }
 
-// The runs of one summary whose layer trace lands every other cycle, by Gamma.
+// The apogees by Gamma, and those by box, the largest (the paper's 100 D) first.
+using ByGamma = std::map<double, Apogees>;
+using ByBox = std::map<double, ByGamma, std::greater<>>;
+
+// The runs of one summary whose layer trace lands every other cycle, by box and Gamma.
 struct Source {
   std::string summary, name_column, trace_prefix, label;  // label: how its runs are named in the tables
 };
 
-void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, std::map<double, Apogees>& by_gamma) {
+void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, ByBox& by_box) {
   if (!std::filesystem::exists(source.summary)) return;
   const CsvTable runs = CsvTable::read(source.summary);
   for (std::size_t r = 0; r < runs.rows(); ++r) {
@@ -94,11 +102,12 @@ void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, std::map<
     if (s.flights == 0 || std::abs(s.periods_between_collisions - kF4Periods) > kPeriodsWithin) continue;
     p.pattern = runs.cell(r, "pattern");
     p.gamma = std::round(tr.gamma() * 1e4) / 1e4;
+    p.box = runs.number(r, "box");
     p.core_hours = runs.has("core_hours") ? runs.number(r, "core_hours") : runs.number(r, "wall_s") / 3600.0;
     p.periods = s.periods_between_collisions;
     const Apogees apogees = apogees_against_plate(flights, tr.time, tr.phase, tr.period, tr.amplitude);
     p.apogee = summarize_apogees(apogees), p.flight = s;
-    Apogees& g = by_gamma[p.gamma];
+    Apogees& g = by_box[p.box][p.gamma];
     g.insert(g.end(), apogees.begin(), apogees.end());
     traced.push_back(p);
   }
@@ -120,24 +129,26 @@ int main(int argc, char** argv) {
                                          {root + "/f4_flight/summary.csv", "point", root + "/f4_flight/points/", "f4_flight "},
                                          {root + "/phase_diagram/summary.csv", "point", root + "/phase_diagram/points/", "phase_diagram "}};
     std::vector<TracedRun> traced;
-    std::map<double, Apogees> by_gamma;
-    for (const Source& source : sources) add_f4_runs(source, traced, by_gamma);
+    ByBox by_box;
+    for (const Source& source : sources) add_f4_runs(source, traced, by_box);
     if (traced.empty()) throw std::runtime_error("no layer trace under " + root + " lands every other cycle");
-    std::sort(traced.begin(), traced.end(), [](const TracedRun& a, const TracedRun& b) { return a.gamma < b.gamma; });
+    std::stable_sort(traced.begin(), traced.end(), [](const TracedRun& a, const TracedRun& b) {
+      return a.box != b.box ? a.box > b.box : a.gamma < b.gamma;
+    });
 
     std::ostringstream used;
     used << "# the recorded runs whose layer lands every other cycle (experiments/gamma_c2.cpp): Gamma "
             "dimensionless; offset, the plate's phase at the layer bottom's apogee less 3/4 (its lowest point), "
             "in drive cycles; height, the apogee above the plate's lowest position, in A; t_d, t_g in T; "
             "mean and standard error over the trace's flights; cost in core-hours\n"
-         << "run,gamma,pattern,flights,periods_between_collisions,offset,offset_error,height,height_error,"
+         << "run,gamma,box,pattern,flights,periods_between_collisions,offset,offset_error,height,height_error,"
             "td_over_T,tg_over_T,td_minus_tg,td_minus_tg_error,core_hours\n";
     double core_hours = 0.0;
     std::printf("%-16s %6s %-10s %7s %16s %16s %8s %8s\n", "run", "Gamma", "class", "flights", "apogee offset",
                 "height (A)", "t_d/T", "t_g/T");
     for (const TracedRun& p : traced) {
       core_hours += p.core_hours;
-      used << p.name << ',' << fixed(p.gamma, 4) << ',' << p.pattern << ',' << p.apogee.apogees << ','
+      used << p.name << ',' << fixed(p.gamma, 4) << ',' << fixed(p.box, 0) << ',' << p.pattern << ',' << p.apogee.apogees << ','
            << fixed(p.periods, 4) << ',' << fixed(p.apogee.offset, 5) << ',' << fixed(p.apogee.offset_error, 5) << ','
            << fixed(p.apogee.height, 4) << ',' << fixed(p.apogee.height_error, 4) << ',' << fixed(p.flight.td_mean, 5) << ','
            << fixed(p.flight.tg_mean, 5) << ',' << fixed(p.flight.td_minus_tg, 5) << ',' << fixed(p.flight.td_minus_tg_error, 5)
@@ -149,8 +160,6 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(root + "/gamma_c2");
     write_text_atomically(root + "/gamma_c2/summary.csv", used.str());
 
-    // The sign change of the pooled offset, lowest Gamma first.
-    std::vector<std::pair<double, Apogees>> gammas(by_gamma.begin(), by_gamma.end());
     std::ostringstream v;
     v << "# the f/4 marginal trajectory in the simulation (experiments/gamma_c2.cpp): Gamma dimensionless, heights "
          "in A; tolerance 5 % of the paper's value; cost in core-hours (the Figure 1 runs whose traces it reads)\n"
@@ -165,55 +174,61 @@ int main(int argc, char** argv) {
     const auto judge = [](double ours, double paper) {
       return std::abs(ours - paper) <= kTolerance * paper ? "agrees" : "differs";
     };
-    bool bracketed = false;
-    for (std::size_t i = 0; i + 1 < gammas.size() && !bracketed; ++i) {
-      const ApogeeSummary a1 = summarize_apogees(gammas[i].second), a2 = summarize_apogees(gammas[i + 1].second);
-      if (!(a1.offset < 0.0 && a2.offset >= 0.0) && !(a1.offset > 0.0 && a2.offset <= 0.0)) continue;
-      bracketed = true;
-      const double g1 = gammas[i].first, g2 = gammas[i + 1].first, dg = g2 - g1, den = a1.offset - a2.offset;
-      const double w = a1.offset / den;  // 0 at g1, 1 at g2
-      const double gamma = g1 + w * dg;
-      const double d1 = dg * -a2.offset / (den * den), d2 = dg * a1.offset / (den * den);
-      const double gamma_error = std::hypot(d1 * a1.offset_error, d2 * a2.offset_error);
-      const double h = a1.height + w * (a2.height - a1.height);
-      const double h_error =
-          std::sqrt(std::pow((1.0 - w) * a1.height_error, 2) + std::pow(w * a2.height_error, 2) +
-                    std::pow((a2.height - a1.height) * gamma_error / dg, 2));
-      const double derived = 4.0 * pi * pi / (2.0 * h), derived_error = derived * h_error / h;
-      const std::string between = "between Gamma = " + fixed(g1, 2) + " and " + fixed(g2, 2);
-      row("the marginal Gamma (apogee at the plate's lowest point) " + between, kPaperGammaC2, fixed(gamma, 3),
-          fixed(gamma_error, 3), fixed(kTolerance * kPaperGammaC2, 3), judge(gamma, kPaperGammaC2));
-      row("the bottom's apogee height there (A)", kPaperHeight, fixed(h, 3), fixed(h_error, 3),
-          fixed(kTolerance * kPaperHeight, 3), judge(h, kPaperHeight));
-      row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height", kPaperGammaC2, fixed(derived, 3), fixed(derived_error, 3),
-          fixed(kTolerance * kPaperGammaC2, 3), judge(derived, kPaperGammaC2));
-    }
-    if (!bracketed) {
-      // The nearest approach: the Gamma whose mean offset is smallest in size.
-      std::size_t nearest = 0;
-      double lowest = 0.5, highest = -0.5;
-      for (std::size_t i = 0; i < gammas.size(); ++i) {
-        const double o = summarize_apogees(gammas[i].second).offset;
-        lowest = std::min(lowest, o), highest = std::max(highest, o);
-        if (std::abs(o) < std::abs(summarize_apogees(gammas[nearest].second).offset)) nearest = i;
+    // The sign change of the pooled offset within one box, lowest Gamma first:
+    // the bottom's flight depends on the box (experiments/f4_flight.cpp).
+    for (const auto& [box, by_gamma] : by_box) {
+      const std::vector<std::pair<double, Apogees>> gammas(by_gamma.begin(), by_gamma.end());
+      const std::string in_box = " in L = " + fixed(box, 0) + " D";
+      bool bracketed = false;
+      for (std::size_t i = 0; i + 1 < gammas.size() && !bracketed; ++i) {
+        const ApogeeSummary a1 = summarize_apogees(gammas[i].second), a2 = summarize_apogees(gammas[i + 1].second);
+        if (!(a1.offset < 0.0 && a2.offset >= 0.0) && !(a1.offset > 0.0 && a2.offset <= 0.0)) continue;
+        bracketed = true;
+        const double g1 = gammas[i].first, g2 = gammas[i + 1].first, dg = g2 - g1, den = a1.offset - a2.offset;
+        const double w = a1.offset / den;  // 0 at g1, 1 at g2
+        const double gamma = g1 + w * dg;
+        const double d1 = dg * -a2.offset / (den * den), d2 = dg * a1.offset / (den * den);
+        const double gamma_error = std::hypot(d1 * a1.offset_error, d2 * a2.offset_error);
+        const double h = a1.height + w * (a2.height - a1.height);
+        const double h_error =
+            std::sqrt(std::pow((1.0 - w) * a1.height_error, 2) + std::pow(w * a2.height_error, 2) +
+                      std::pow((a2.height - a1.height) * gamma_error / dg, 2));
+        const double derived = 4.0 * pi * pi / (2.0 * h), derived_error = derived * h_error / h;
+        const std::string between = "between Gamma = " + fixed(g1, 2) + " and " + fixed(g2, 2);
+        row("the marginal Gamma (apogee at the plate's lowest point)" + in_box + " " + between, kPaperGammaC2, fixed(gamma, 3),
+            fixed(gamma_error, 3), fixed(kTolerance * kPaperGammaC2, 3), judge(gamma, kPaperGammaC2));
+        row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight, fixed(h, 3), fixed(h_error, 3),
+            fixed(kTolerance * kPaperHeight, 3), judge(h, kPaperHeight));
+        row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2, fixed(derived, 3), fixed(derived_error, 3),
+            fixed(kTolerance * kPaperGammaC2, 3), judge(derived, kPaperGammaC2));
       }
-      const ApogeeSummary h = summarize_apogees(gammas[nearest].second);
-      const std::string ours = "no sign change: offset " + fixed(lowest, 3) + " to " + fixed(highest, 3) +
-                               " cycles over Gamma = " + fixed(gammas.front().first, 2) + " to " +
-                               fixed(gammas.back().first, 2) + "; nearest at Gamma = " +
-                               fixed(gammas[nearest].first, 2);
-      row("the marginal Gamma (apogee at the plate's lowest point)", kPaperGammaC2, ours, "",
-          fixed(kTolerance * kPaperGammaC2, 3), "not yet decided");
-      row("the bottom's apogee height there (A)", kPaperHeight,
-          "at the nearest: " + fixed(h.height, 3), fixed(h.height_error, 3), fixed(kTolerance * kPaperHeight, 3),
-          "not yet decided");
-      row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height", kPaperGammaC2,
-          "at the nearest: " + fixed(4.0 * pi * pi / (2.0 * h.height), 3), "", fixed(kTolerance * kPaperGammaC2, 3),
-          "not yet decided");
+      if (!bracketed) {
+        // The nearest approach: the Gamma whose mean offset is smallest in size.
+        std::size_t nearest = 0;
+        double lowest = 0.5, highest = -0.5;
+        for (std::size_t i = 0; i < gammas.size(); ++i) {
+          const double o = summarize_apogees(gammas[i].second).offset;
+          lowest = std::min(lowest, o), highest = std::max(highest, o);
+          if (std::abs(o) < std::abs(summarize_apogees(gammas[nearest].second).offset)) nearest = i;
+        }
+        const ApogeeSummary h = summarize_apogees(gammas[nearest].second);
+        const std::string ours = "no sign change: offset " + fixed(lowest, 3) + " to " + fixed(highest, 3) +
+                                 " cycles over Gamma = " + fixed(gammas.front().first, 2) + " to " +
+                                 fixed(gammas.back().first, 2) + "; nearest at Gamma = " +
+                                 fixed(gammas[nearest].first, 2);
+        row("the marginal Gamma (apogee at the plate's lowest point)" + in_box, kPaperGammaC2, ours, "",
+            fixed(kTolerance * kPaperGammaC2, 3), "not yet decided");
+        row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight,
+            "at the nearest: " + fixed(h.height, 3), fixed(h.height_error, 3), fixed(kTolerance * kPaperHeight, 3),
+            "not yet decided");
+        row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2,
+            "at the nearest: " + fixed(4.0 * pi * pi / (2.0 * h.height), 3), "", fixed(kTolerance * kPaperGammaC2, 3),
+            "not yet decided");
+      }
     }
     // The mechanism: flat layers decay longer than they grow; patterns centre the apogee.
     for (const TracedRun& p : traced) {
-      const std::string where = p.name + "; Gamma = " + fixed(p.gamma, 2) + "; " + p.pattern;
+      const std::string where = p.name + "; Gamma = " + fixed(p.gamma, 2) + "; L = " + fixed(p.box, 0) + " D; " + p.pattern;
       if (p.pattern == "flat")
         v << "t_d > t_g in the flat f/4 layer: " << where << ",yes,t_d - t_g = " << fixed(p.flight.td_minus_tg, 4)
           << " T," << fixed(p.flight.td_minus_tg_error, 4) << ",above twice its error,"
@@ -225,8 +240,8 @@ int main(int argc, char** argv) {
           << '\n';
     }
     write_text_atomically(root + "/gamma_c2/verdict.csv", v.str());
-    std::printf("%s/gamma_c2/verdict.csv written (%zu runs at %zu Gammas)\n", root.c_str(), traced.size(),
-                gammas.size());
+    std::printf("%s/gamma_c2/verdict.csv written (%zu runs in %zu boxes)\n", root.c_str(), traced.size(),
+                by_box.size());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gamma_c2: %s\n", e.what());
