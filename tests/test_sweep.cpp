@@ -644,7 +644,8 @@ TEST(Sweep, AContinuationRefusesAnotherLayerAndATimeOffTheDrivePeriod) {
 // the rule of model/observe/layer_flight.hpp finds each apogee exactly), at two
 // Gammas whose offsets are -3/64 and +3/64 cycles: the marginal Gamma lies
 // midway and its height is the mean of the two heights; two offsets of one sign
-// decide nothing.
+// decide nothing, and neither do two offsets of opposite sign in two boxes
+// (each box is judged apart).
 void write_f4_trace(const std::string& path, double gamma, double offset) {
   constexpr int S = 64;
   const double T = 4.0, A = gamma * T * T / (4.0 * M_PI * M_PI), w = 2.0 * M_PI / T;
@@ -666,10 +667,11 @@ void write_f4_trace(const std::string& path, double gamma, double offset) {
   write(path, o.str());
 }
 
-std::string gamma_c2_verdict(double offset_low, double offset_high) {
+std::string gamma_c2_verdict(double offset_low, double offset_high, double box_high = 100.0) {
   TempFolder root;
   std::filesystem::create_directories(root.path() / "fig1");
-  write(root.str("fig1/summary.csv"), "panel,pattern,wall_s\nlow,flat,3600\nhigh,stripes,3600\n");
+  write(root.str("fig1/summary.csv"),
+        "panel,box,pattern,wall_s\nlow,100,flat,3600\nhigh," + std::to_string(box_high) + ",stripes,3600\n");
   write_f4_trace(root.str("fig1/panel_low.trace.csv"), 5.5, offset_low);
   write_f4_trace(root.str("fig1/panel_high.trace.csv"), 6.1, offset_high);
   const std::string run = driver("gamma_c2") + " --root " + root.str() + " > " + root.str("log") + " 2>&1";
@@ -698,8 +700,20 @@ TEST(GammaC2, FindsTheMarginalTrajectoryBetweenTwoGammas) {
   EXPECT_NEAR(std::stod(t.cell(1, "ours")), h, 1e-3) << verdict;
   EXPECT_NEAR(std::stod(t.cell(2, "ours")), 4.0 * M_PI * M_PI / (2.0 * h), 1e-3) << verdict;
   // The patterned run is judged on t_d = t_g.
-  EXPECT_NE(verdict.find("t_d = t_g in the f/4 patterns: panel high; Gamma = 6.10; stripes"), std::string::npos)
+  EXPECT_NE(verdict.find("t_d = t_g in the f/4 patterns: panel high; Gamma = 6.10; L = 100 D; stripes"),
+            std::string::npos)
       << verdict;
+}
+
+TEST(GammaC2, OffsetsOfOppositeSignInTwoBoxesDecideNothing) {
+  const std::string verdict = gamma_c2_verdict(-3.0 / 64.0, 3.0 / 64.0, 40.0);
+  const CsvTable t = verdict_table(verdict);
+  ASSERT_GE(t.rows(), 6u) << verdict;  // three statements per box, the larger box first
+  EXPECT_NE(t.cell(0, "statement").find("in L = 100 D"), std::string::npos) << verdict;
+  EXPECT_NE(t.cell(3, "statement").find("in L = 40 D"), std::string::npos) << verdict;
+  EXPECT_NE(t.cell(0, "ours").find("no sign change"), std::string::npos) << verdict;
+  EXPECT_NE(t.cell(3, "ours").find("no sign change"), std::string::npos) << verdict;
+  for (std::size_t r = 0; r < 6; ++r) EXPECT_EQ(t.cell(r, "verdict"), "not yet decided") << verdict;
 }
 
 TEST(GammaC2, AnOffsetOfOneSignDecidesNothing) {
