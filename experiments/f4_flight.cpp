@@ -37,11 +37,10 @@ namespace {
 
 constexpr double kOffsetTolerance = 0.02;      // drive cycles
 constexpr double kHeightTolerance = 0.05 * 3.4;  // A
-constexpr double kF4Periods = 2.0;             // drive periods between collisions, as gamma_c2's
-constexpr double kPeriodsWithin = 0.25;
 
 struct TracedFlight {
-  double gamma = 0.0, periods = 0.0;
+  double gamma = 0.0;
+  FlightSummary flight;
   ApogeeSummary apogee;
 };
 
@@ -50,12 +49,8 @@ std::optional<TracedFlight> traced_flight(const std::string& trace_path) {
   const LayerTrace tr = read_layer_trace(trace_path);
   const std::vector<LayerFlight> flights = layer_flights(tr.time, tr.bottom, tr.plate);
   const FlightSummary s = summarize_flights(flights, tr.period);
-  return TracedFlight{tr.gamma(), s.periods_between_collisions,
+  return TracedFlight{tr.gamma(), s,
                       summarize_apogees(apogees_against_plate(flights, tr.time, tr.phase, tr.period, tr.amplitude))};
-}
-
-bool lands_every_other_cycle(const TracedFlight& f) {
-  return f.apogee.apogees > 0 && std::abs(f.periods - kF4Periods) <= kPeriodsWithin;
 }
 
 int verdict(const Sweep& sweep) {
@@ -76,10 +71,10 @@ int verdict(const Sweep& sweep) {
       continue;
     }
     std::printf("%-40s Gamma %.2f: %s, %.3f periods between landings, apogee offset %+.4f +- %.4f cycles, height "
-                "%.3f +- %.3f A\n", name.c_str(), f->gamma, t.cell(r, "pattern").c_str(), f->periods, f->apogee.offset,
+                "%.3f +- %.3f A\n", name.c_str(), f->gamma, t.cell(r, "pattern").c_str(), f->flight.periods_between_collisions, f->apogee.offset,
                 f->apogee.offset_error, f->apogee.height, f->apogee.height_error);
     if (std::abs(f->gamma - 5.0) < 1e-6) at_5 = f;
-    if (lands_every_other_cycle(*f) && (!lowest_f4 || f->gamma < *lowest_f4)) lowest_f4 = f->gamma;
+    if (lands_every_other_cycle(f->flight) && (!lowest_f4 || f->gamma < *lowest_f4)) lowest_f4 = f->gamma;
   }
 
   std::ostringstream v;
@@ -88,7 +83,7 @@ int verdict(const Sweep& sweep) {
     << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
   std::string offset = "not yet run", height = "not yet run", offset_error, height_error;
   std::string offset_verdict = "not yet decided", height_verdict = "not yet decided";
-  if (at_5 && panel_e && lands_every_other_cycle(*at_5) && lands_every_other_cycle(*panel_e)) {
+  if (at_5 && panel_e && lands_every_other_cycle(at_5->flight) && lands_every_other_cycle(panel_e->flight)) {
     const double d_offset = at_5->apogee.offset - panel_e->apogee.offset;
     const double d_height = at_5->apogee.height - panel_e->apogee.height;
     std::printf("panel (e) in L = 100 D: apogee offset %+.4f +- %.4f cycles, height %.3f +- %.3f A\n",
@@ -100,8 +95,8 @@ int verdict(const Sweep& sweep) {
     height_error = fixed(std::hypot(at_5->apogee.height_error, panel_e->apogee.height_error), 3);
     offset_verdict = std::abs(d_offset) <= kOffsetTolerance ? "agrees" : "differs";
     height_verdict = std::abs(d_height) <= kHeightTolerance ? "agrees" : "differs";
-  } else if (at_5 && !lands_every_other_cycle(*at_5)) {
-    offset = height = "the step at Gamma = 5.0 lands every " + fixed(at_5->periods, 2) + " cycles";
+  } else if (at_5 && !lands_every_other_cycle(at_5->flight)) {
+    offset = height = "the step at Gamma = 5.0 lands every " + fixed(at_5->flight.periods_between_collisions, 2) + " cycles";
     offset_verdict = height_verdict = "differs";
   } else if (!panel_e) {
     offset = height = "panel (e) has no trace under " + root + "/fig1";

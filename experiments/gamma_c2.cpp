@@ -63,8 +63,6 @@ const double kPaperGammaC2 = 4.0 * pi * pi / 6.8;
 constexpr double kPaperHeight = 3.4;        // A
 constexpr double kTolerance = 0.05;         // of the paper's value
 constexpr double kCenteredWithin = 0.1;     // T, |t_d - t_g| in the f/4 patterns
-constexpr double kF4Periods = 2.0;          // drive periods between collisions
-constexpr double kPeriodsWithin = 0.25;     // a trace is f/4 if its mean is this near 2
 
 // The apogees of every flight traced at one Gamma.
 using Apogees = std::vector<ApogeeAgainstPlate>;
@@ -99,7 +97,7 @@ void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, ByBox& by
     const LayerTrace tr = read_layer_trace(path);
     const std::vector<LayerFlight> flights = layer_flights(tr.time, tr.bottom, tr.plate);
     const FlightSummary s = summarize_flights(flights, tr.period);
-    if (s.flights == 0 || std::abs(s.periods_between_collisions - kF4Periods) > kPeriodsWithin) continue;
+    if (!lands_every_other_cycle(s)) continue;
     p.pattern = runs.cell(r, "pattern");
     p.gamma = std::round(tr.gamma() * 1e4) / 1e4;
     p.box = runs.number(r, "box");

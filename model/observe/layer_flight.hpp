@@ -124,6 +124,14 @@ struct FlightSummary {
 
 FlightSummary summarize_flights(std::span<const LayerFlight> flights, double drive_period);
 
+// A layer landing every other cycle, the f/4 states: some flights, and a mean
+// number of drive periods between collisions within 1/4 of 2 (a layer landing
+// every cycle has 1; one alternating flights of unequal height, as panel (h)
+// at Gamma = 7, has about 1 too).
+inline bool lands_every_other_cycle(const FlightSummary& s) {
+  return s.flights > 0 && s.periods_between_collisions >= 1.75 && s.periods_between_collisions <= 2.25;
+}
+
 // Each flight's apogee against the plate's cycle, z_p = A sin(2 pi phase):
 // the paper's f/4 marginal trajectory is the one whose apogee comes at the
 // plate's lowest point, phase 3/4 ("Transitions"; experiments/gamma_c2.cpp).
