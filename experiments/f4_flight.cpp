@@ -64,15 +64,17 @@ int verdict(const Sweep& sweep) {
   for (std::size_t r = 0; r < t.rows(); ++r) {
     const std::string name = t.cell(r, "point");
     core_hours += t.number(r, "core_hours");
-    const std::optional<TracedFlight> f = traced_flight(point_paths(sweep, sweep.points[find_point(sweep, name)]).trace);
+    const SweepPoint& point = sweep.points[find_point(sweep, name)];
+    const std::optional<TracedFlight> f = traced_flight(point_paths(sweep, point).trace);
     if (!row_recorded(t, r) || !f) {
       all_recorded = false;
       std::printf("%-40s not recorded yet\n", name.c_str());
       continue;
     }
     std::printf("%-40s Gamma %.2f: %s, %.3f periods between landings, apogee offset %+.4f +- %.4f cycles, height "
-                "%.3f +- %.3f A\n", name.c_str(), f->gamma, t.cell(r, "pattern").c_str(), f->flight.periods_between_collisions, f->apogee.offset,
-                f->apogee.offset_error, f->apogee.height, f->apogee.height_error);
+                "%.3f +- %.3f A\n",
+                name.c_str(), f->gamma, t.cell(r, "pattern").c_str(), f->flight.periods_between_collisions,
+                f->apogee.offset, f->apogee.offset_error, f->apogee.height, f->apogee.height_error);
     if (std::abs(f->gamma - 5.0) < 1e-6) at_5 = f;
     if (lands_every_other_cycle(f->flight) && (!lowest_f4 || f->gamma < *lowest_f4)) lowest_f4 = f->gamma;
   }
@@ -96,7 +98,8 @@ int verdict(const Sweep& sweep) {
     offset_verdict = std::abs(d_offset) <= kOffsetTolerance ? "agrees" : "differs";
     height_verdict = std::abs(d_height) <= kHeightTolerance ? "agrees" : "differs";
   } else if (at_5 && !lands_every_other_cycle(at_5->flight)) {
-    offset = height = "the step at Gamma = 5.0 lands every " + fixed(at_5->flight.periods_between_collisions, 2) + " cycles";
+    offset = height =
+        "the step at Gamma = 5.0 lands every " + fixed(at_5->flight.periods_between_collisions, 2) + " cycles";
     offset_verdict = height_verdict = "differs";
   } else if (!panel_e) {
     offset = height = "panel (e) has no trace under " + root + "/fig1";

@@ -226,7 +226,8 @@ int main(int argc, char** argv) {
     }
     // The mechanism: flat layers decay longer than they grow; patterns centre the apogee.
     for (const TracedRun& p : traced) {
-      const std::string where = p.name + "; Gamma = " + fixed(p.gamma, 2) + "; L = " + fixed(p.box, 0) + " D; " + p.pattern;
+      const std::string where =
+          p.name + "; Gamma = " + fixed(p.gamma, 2) + "; L = " + fixed(p.box, 0) + " D; " + p.pattern;
       if (p.pattern == "flat")
         v << "t_d > t_g in the flat f/4 layer: " << where << ",yes,t_d - t_g = " << fixed(p.flight.td_minus_tg, 4)
           << " T," << fixed(p.flight.td_minus_tg_error, 4) << ",above twice its error,"
