@@ -184,6 +184,33 @@ TEST(PeakPowerFraction, HandPlacedModesGiveTheAnnulusShareOfTheResolvedPower) {
   EXPECT_EQ(peak_power_fraction(spectrum, 3.0 * dk), 0.0);  // no resolved power
 }
 
+TEST(Spectrum, ShellMeansEqualTheirDefinitionWithHypotPerModeForEachSizeInTurn) {
+  // The spectrum reads each mode's |m| from a table built once per n: the
+  // shell means must be those of hypot and round taken mode by mode, whatever
+  // sizes came before (the sizes alternate, so a table of the wrong n shows).
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> power(0.0, 1.0);
+  for (int n : {16, 40, 17, 16, 40}) {
+    PowerSpectrum spectrum;
+    spectrum.cells_per_side = n;
+    spectrum.box_side = n;
+    spectrum.power.resize(static_cast<std::size_t>(n * n));
+    for (double& p : spectrum.power) p = power(rng);
+    std::vector<double> sum(static_cast<std::size_t>(n / 2 + 1), 0.0);
+    std::vector<int> modes(sum.size(), 0);
+    for (int iy = 0; iy < n; ++iy)
+      for (int ix = 0; ix < n; ++ix) {
+        const long shell = std::lround(std::hypot(spectrum.signed_bin(ix), spectrum.signed_bin(iy)));
+        if (shell > n / 2) continue;
+        sum[static_cast<std::size_t>(shell)] += spectrum.power[static_cast<std::size_t>(iy * n + ix)];
+        ++modes[static_cast<std::size_t>(shell)];
+      }
+    const std::vector<double> shells = radial_average(spectrum);
+    ASSERT_EQ(shells.size(), sum.size());
+    for (std::size_t s = 0; s < sum.size(); ++s) EXPECT_EQ(shells[s], sum[s] / modes[s]) << "n = " << n << ", shell " << s;
+  }
+}
+
 TEST(PeakPowerFraction, NoisyPatternsPutNearlyAllTheirPowerInTheAnnulus) {
   for (double wavelength : {9.3, 13.7, 21.1}) {
     const PatternObservables stripes = measure_pattern(plane_wave_field(100.0, wavelength, {17.0}, {}, 1.0, 0.2, 81));
@@ -319,6 +346,54 @@ TEST(HeightField, GaussianSmoothingReflectsAtTheWallsAndPreservesTheMean) {
   EXPECT_GT(smoothed[static_cast<std::size_t>(10 * n + 0)], smoothed[static_cast<std::size_t>(10 * n + 1)]);
   const std::vector<double> constant(static_cast<std::size_t>(n * n), 2.5);
   for (double h : gaussian_smooth_reflecting(constant, n, 1.0)) EXPECT_NEAR(h, 2.5, 1e-12);
+}
+
+// The smoothing by its definition: each pass's output the sum over the taps
+// j = -r .. r, in that order, of the normalised kernel times the neighbour
+// reflected at the walls (half-sample symmetric, modulo 2n).
+std::vector<double> smoothing_by_definition(const std::vector<double>& grid, int n, double sigma) {
+  const int r = static_cast<int>(std::ceil(4.0 * sigma));
+  std::vector<double> kernel;
+  for (int j = -r; j <= r; ++j) kernel.push_back(std::exp(-0.5 * j * j / (sigma * sigma)));
+  double total = 0.0;
+  for (double w : kernel) total += w;
+  for (double& w : kernel) w /= total;
+  const auto reflect = [n](int i) {
+    const int m = ((i % (2 * n)) + 2 * n) % (2 * n);
+    return m < n ? m : 2 * n - 1 - m;
+  };
+  const auto at = [n](int ix, int iy) { return static_cast<std::size_t>(iy * n + ix); };
+  std::vector<double> along_x(grid.size()), out(grid.size());
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix) {
+      double sum = 0.0;
+      for (int j = -r; j <= r; ++j) sum += kernel[static_cast<std::size_t>(j + r)] * grid[at(reflect(ix + j), iy)];
+      along_x[at(ix, iy)] = sum;
+    }
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix) {
+      double sum = 0.0;
+      for (int j = -r; j <= r; ++j) sum += kernel[static_cast<std::size_t>(j + r)] * along_x[at(ix, reflect(iy + j))];
+      out[at(ix, iy)] = sum;
+    }
+  return out;
+}
+
+TEST(HeightField, GaussianSmoothingEqualsItsDefinitionToTheBit) {
+  // Grids narrower than the kernel (n = 1, 3 at sigma = 2.3: r = 10) reflect
+  // more than once; the wider ones take the fast interior path.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (int n : {1, 3, 16, 41, 100})
+    for (double sigma : {0.4, 1.0, 2.3}) {
+      std::vector<double> grid(static_cast<std::size_t>(n * n));
+      for (double& h : grid) h = noise(rng);
+      const std::vector<double> expected = smoothing_by_definition(grid, n, sigma);
+      const std::vector<double> smoothed = gaussian_smooth_reflecting(grid, n, sigma);
+      ASSERT_EQ(smoothed.size(), expected.size());
+      for (std::size_t c = 0; c < expected.size(); ++c)
+        ASSERT_EQ(smoothed[c], expected[c]) << "n = " << n << ", sigma = " << sigma << ", cell " << c;
+    }
 }
 
 // Spheres at random positions (1.5 per cell, some cells empty) whose tops

@@ -55,22 +55,33 @@ std::vector<double> gaussian_smooth_reflecting(std::span<const double> grid, int
   const double kernel_sum = std::accumulate(kernel.begin(), kernel.end(), 0.0);
   for (double& w : kernel) w /= kernel_sum;
 
-  auto idx = [n](int ix, int iy) { return static_cast<std::size_t>(iy) * static_cast<std::size_t>(n) + static_cast<std::size_t>(ix); };
-  std::vector<double> along_x(result.size());
-  for (int iy = 0; iy < n; ++iy)
-    for (int ix = 0; ix < n; ++ix) {
-      double sum = 0.0;
-      for (int j = -radius; j <= radius; ++j)
-        sum += kernel[static_cast<std::size_t>(j + radius)] * result[idx(reflect_index(ix + j, n), iy)];
-      along_x[idx(ix, iy)] = sum;
+  // Each output is the sum over j = -radius .. radius, in that order, of
+  // kernel_j times the reflected neighbour. Both passes keep that order (and
+  // so the bits) but take the taps outermost, each tap added to a whole row at
+  // once (rows lie in memory order; the sums are independent, so they
+  // vectorise), reflecting only the cells within radius of a wall.
+  const auto un = static_cast<std::size_t>(n);
+  std::vector<double> along_x(result.size(), 0.0);
+  for (std::size_t iy = 0; iy < un; ++iy) {
+    const double* row = result.data() + iy * un;
+    double* sum = along_x.data() + iy * un;
+    for (int j = -radius; j <= radius; ++j) {
+      const double w = kernel[static_cast<std::size_t>(j + radius)];
+      const int inner_begin = std::min(std::max(0, -j), n), inner_end = std::max(inner_begin, std::min(n, n - j));
+      for (int ix = 0; ix < inner_begin; ++ix) sum[ix] += w * row[reflect_index(ix + j, n)];
+      for (int ix = inner_begin; ix < inner_end; ++ix) sum[ix] += w * row[ix + j];
+      for (int ix = inner_end; ix < n; ++ix) sum[ix] += w * row[reflect_index(ix + j, n)];
     }
-  for (int iy = 0; iy < n; ++iy)
-    for (int ix = 0; ix < n; ++ix) {
-      double sum = 0.0;
-      for (int j = -radius; j <= radius; ++j)
-        sum += kernel[static_cast<std::size_t>(j + radius)] * along_x[idx(ix, reflect_index(iy + j, n))];
-      result[idx(ix, iy)] = sum;
+  }
+  std::fill(result.begin(), result.end(), 0.0);
+  for (std::size_t iy = 0; iy < un; ++iy) {
+    double* sum = result.data() + iy * un;
+    for (int j = -radius; j <= radius; ++j) {
+      const double w = kernel[static_cast<std::size_t>(j + radius)];
+      const double* row = along_x.data() + static_cast<std::size_t>(reflect_index(static_cast<int>(iy) + j, n)) * un;
+      for (std::size_t ix = 0; ix < un; ++ix) sum[ix] += w * row[ix];
     }
+  }
   return result;
 }
 

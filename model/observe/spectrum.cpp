@@ -7,7 +7,9 @@
 #include <complex>
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -27,9 +29,34 @@ void check_gsl(int status, const char* what) {
   if (status != GSL_SUCCESS) throw std::runtime_error(std::string("power_spectrum: ") + what + ": " + gsl_strerror(status));
 }
 
-// |m| of the mode at FFT indices (ix, iy), in bins.
-double radial_bin(const PowerSpectrum& spectrum, int ix, int iy) {
-  return std::hypot(static_cast<double>(spectrum.signed_bin(ix)), static_cast<double>(spectrum.signed_bin(iy)));
+// The modes of an n x n spectrum, row-major in FFT order: |m| in bins (hypot's
+// own value) and its shell round(|m|). Every pass over the modes reads them
+// here instead of calling hypot per mode, which was most of the cost of a
+// measurement (ideal_symmetry measures nine fields per classified cycle); the
+// numbers are the same to the bit. Built once per n and never changed, so a
+// reference stays valid: the map's nodes do not move.
+struct ModeGeometry {
+  std::vector<double> radius;
+  std::vector<long> shell;
+};
+
+const ModeGeometry& mode_geometry(const PowerSpectrum& spectrum) {
+  static std::mutex mutex;
+  static std::map<int, ModeGeometry> by_size;
+  const int n = spectrum.cells_per_side;
+  const std::lock_guard lock(mutex);
+  auto [entry, inserted] = by_size.try_emplace(n);
+  if (inserted) {
+    ModeGeometry& g = entry->second;
+    for (int iy = 0; iy < n; ++iy)
+      for (int ix = 0; ix < n; ++ix) {
+        const double m = std::hypot(static_cast<double>(spectrum.signed_bin(ix)),
+                                    static_cast<double>(spectrum.signed_bin(iy)));
+        g.radius.push_back(m);
+        g.shell.push_back(std::lround(m));
+      }
+  }
+  return entry->second;
 }
 
 }  // namespace
@@ -81,13 +108,13 @@ std::vector<double> radial_average(const PowerSpectrum& spectrum) {
   const int last_shell = n / 2;
   std::vector<double> sum(static_cast<std::size_t>(last_shell + 1), 0.0);
   std::vector<int> modes(sum.size(), 0);
-  for (int iy = 0; iy < n; ++iy)
-    for (int ix = 0; ix < n; ++ix) {
-      const long shell = std::lround(radial_bin(spectrum, ix, iy));
-      if (shell > last_shell) continue;
-      sum[static_cast<std::size_t>(shell)] += spectrum.power[static_cast<std::size_t>(iy * n + ix)];
-      ++modes[static_cast<std::size_t>(shell)];
-    }
+  const ModeGeometry& modes_of = mode_geometry(spectrum);
+  for (std::size_t c = 0; c < static_cast<std::size_t>(n) * static_cast<std::size_t>(n); ++c) {
+    const long shell = modes_of.shell[c];
+    if (shell > last_shell) continue;
+    sum[static_cast<std::size_t>(shell)] += spectrum.power[c];
+    ++modes[static_cast<std::size_t>(shell)];
+  }
   for (std::size_t s = 0; s < sum.size(); ++s)
     if (modes[s] > 0) sum[s] /= modes[s];
   return sum;
@@ -119,16 +146,16 @@ DominantWavelength dominant_wavelength(const PowerSpectrum& spectrum) {
   const int n = spectrum.cells_per_side;
   const double lowest_resolved = kFirstResolvedShell - 0.5;
   double centre = peak;
+  const std::vector<double>& radius = mode_geometry(spectrum).radius;
   for (int iteration = 0; iteration < kPeakRefinementIterations; ++iteration) {
     double weight = 0.0, weighted = 0.0;
-    for (int iy = 0; iy < n; ++iy)
-      for (int ix = 0; ix < n; ++ix) {
-        const double m = radial_bin(spectrum, ix, iy);
-        if (m < lowest_resolved || std::abs(m - centre) > kPeakRegionHalfWidthBins) continue;
-        const double p = spectrum.power[static_cast<std::size_t>(iy * n + ix)];
-        weight += p;
-        weighted += p * m;
-      }
+    for (std::size_t c = 0; c < static_cast<std::size_t>(n) * static_cast<std::size_t>(n); ++c) {
+      const double m = radius[c];
+      if (m < lowest_resolved || std::abs(m - centre) > kPeakRegionHalfWidthBins) continue;
+      const double p = spectrum.power[c];
+      weight += p;
+      weighted += p * m;
+    }
     if (!(weight > 0.0)) break;
     centre = weighted / weight;
   }
@@ -146,9 +173,10 @@ SymmetryMeasures symmetry_measures(const PowerSpectrum& spectrum, double peak_wa
   const double lowest_resolved = kFirstResolvedShell - 0.5;
   double total = 0.0;
   std::complex<double> moment2{}, moment4{}, moment6{};
+  const std::vector<double>& radius = mode_geometry(spectrum).radius;
   for (int iy = 0; iy < n; ++iy)
     for (int ix = 0; ix < n; ++ix) {
-      const double m = radial_bin(spectrum, ix, iy);
+      const double m = radius[static_cast<std::size_t>(iy * n + ix)];
       if (m < lowest_resolved || std::abs(m - centre) > band_half_width_bins) continue;
       const double p = spectrum.power[static_cast<std::size_t>(iy * n + ix)];
       const double theta = std::atan2(static_cast<double>(spectrum.signed_bin(iy)), static_cast<double>(spectrum.signed_bin(ix)));
@@ -170,14 +198,14 @@ double peak_power_fraction(const PowerSpectrum& spectrum, double peak_wavenumber
   const double centre = peak_wavenumber / spectrum.bin_spacing();
   const double lowest_resolved = kFirstResolvedShell - 0.5;
   double inside = 0.0, resolved = 0.0;
-  for (int iy = 0; iy < n; ++iy)
-    for (int ix = 0; ix < n; ++ix) {
-      const double m = radial_bin(spectrum, ix, iy);
-      if (m < lowest_resolved || std::lround(m) > n / 2) continue;
-      const double p = spectrum.power[static_cast<std::size_t>(iy * n + ix)];
-      resolved += p;
-      if (std::abs(m - centre) <= kPeakRegionHalfWidthBins) inside += p;
-    }
+  const ModeGeometry& modes = mode_geometry(spectrum);
+  for (std::size_t c = 0; c < static_cast<std::size_t>(n) * static_cast<std::size_t>(n); ++c) {
+    const double m = modes.radius[c];
+    if (m < lowest_resolved || modes.shell[c] > n / 2) continue;
+    const double p = spectrum.power[c];
+    resolved += p;
+    if (std::abs(m - centre) <= kPeakRegionHalfWidthBins) inside += p;
+  }
   return resolved > 0.0 ? inside / resolved : 0.0;
 }
 
