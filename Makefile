@@ -31,10 +31,10 @@ deps:
 	@scripts/install-deps
 
 # The default suite: unit, oracle, validation and hard-case tests (minutes),
-# then make verify.
+# make verify among them (the CTest test verify_detects_a_changed_result runs
+# it on a copy of what git tracks, then checks that it names a changed file).
 test: build
 	cd $(BUILD) && ctest -L fast --output-on-failure -j $(JOBS) --timeout 900
-	scripts/verify $(BUILD)
 
 # Every summary, verdict and the report recomputed from the committed data
 # alone (no simulation; seconds): fails if any differs from what is committed.
@@ -78,25 +78,30 @@ test-slurm: deps
 # The default suite built with clang, in its own folder: the tests must hold
 # under either compiler (their bounds are derived from the arithmetic, not from
 # one compiler's rounding). Builds the test executables only (target all_tests).
+# Adds make verify with clang's drivers (label compiler: the committed rows,
+# summaries and verdicts must follow under either compiler) and leaves out the
+# tests labelled script, which test a script of the project's rather than
+# compiled code (make verify naming a changed file): gcc's run is enough there.
 CLANG := -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 define build-tests
 	@cmake -S . -B $(1) $(2) > $(1).configure.log 2>&1 || (cat $(1).configure.log; exit 1)
-	@cmake --build $(1) -j $(JOBS) --target all_tests
+	@cmake --build $(1) -j $(JOBS) --target $(3)
 endef
 test-clang: deps
-	$(call build-tests,build-clang,-DCMAKE_BUILD_TYPE=Release $(CLANG))
-	cd build-clang && ctest -L fast --output-on-failure -j $(JOBS) --timeout 900
+	$(call build-tests,build-clang,-DCMAKE_BUILD_TYPE=Release $(CLANG),all_tests)
+	cd build-clang && ctest -L '^(fast|compiler)$$' -LE script --output-on-failure -j $(JOBS) --timeout 900
 
 # AddressSanitizer and UndefinedBehaviorSanitizer (clang, -O1 -g; any undefined
 # behaviour stops the test) on the tests labelled "sanitize": the default suite
-# less the few that run large scenes (tests/CMakeLists.txt names them and why).
+# less the few that run large scenes (tests/CMakeLists.txt names them and why),
+# built alone (target sanitize_tests: no claim driver, and so no make verify).
 # The build type "Sanitize" carries the flags, so no -O3 or -DNDEBUG is added.
 SANITIZE := -O1 -g -fno-omit-frame-pointer -fsanitize=address -fsanitize=undefined -fno-sanitize-recover=undefined
 SANITIZE_CMAKE := -DCMAKE_BUILD_TYPE=Sanitize $(CLANG) "-DCMAKE_C_FLAGS_SANITIZE=$(SANITIZE)" \
   "-DCMAKE_CXX_FLAGS_SANITIZE=$(SANITIZE)" "-DCMAKE_EXE_LINKER_FLAGS_SANITIZE=$(SANITIZE)" \
   "-DCMAKE_SHARED_LINKER_FLAGS_SANITIZE=$(SANITIZE)"
 test-sanitize: deps
-	$(call build-tests,build-asan,$(SANITIZE_CMAKE))
+	$(call build-tests,build-asan,$(SANITIZE_CMAKE),sanitize_tests)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest -L sanitize --output-on-failure -j $(JOBS) --timeout 1800
 

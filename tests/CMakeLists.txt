@@ -29,8 +29,13 @@ target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SO
 # they take are those the small scenes of the other tests take.
 set(not_sanitized test_full_size_smoke test_settled_bed test_fig1_regression test_sweep)
 
-# `cmake --build DIR --target all_tests` builds the test executables alone.
+# `cmake --build DIR --target all_tests` builds the test executables alone
+# (with the drivers that the tests run); sanitize_tests, those of the tests
+# labelled sanitize alone: no claim driver but compare, which the sanitizer
+# build does not run (building them under the sanitizers took 20 minutes of
+# a core of the 2-core machine, more than their runs).
 add_custom_target(all_tests)
+add_custom_target(sanitize_tests)
 
 foreach(src IN LISTS test_sources slow_sources)
   get_filename_component(name ${src} NAME_WE)
@@ -45,6 +50,7 @@ foreach(src IN LISTS test_sources slow_sources)
     # LABELS twice: gtest_discover_tests flattens a list-valued property (CMake
     # issue 17812), and CTest adds the labels of repeated LABELS up.
     gtest_discover_tests(${name} PROPERTIES LABELS fast LABELS sanitize DISCOVERY_TIMEOUT 60)
+    add_dependencies(sanitize_tests ${name})
   endif()
 endforeach()
 
@@ -65,23 +71,25 @@ set_tests_properties(citation_version PROPERTIES LABELS "fast;sanitize")
 
 # make verify recomputes every summary, verdict and the report from the
 # committed data with these drivers; the test checks that it passes the
-# committed tree and fails on a changed verdict and a changed report. The
-# sanitizer build runs the first part alone (the drivers over every committed
-# result, about six minutes there): the second repeats it on a changed copy,
-# which tests the script, not the compiled code.
+# committed tree and fails on a changed verdict and a changed report (label
+# script: it tests the script, so make test-clang leaves it to gcc's run).
+# make test-clang runs the first part alone (label compiler): the drivers of
+# the other compiler over every committed result, which must give the same
+# rows, summaries and verdicts (a class at a threshold could read otherwise).
 set(verify_drivers fig1 fig4 cost_error one_ball ${GRANULAR_SWEEP_CLAIMS} ${GRANULAR_DERIVED_CLAIMS} report same_result
     paper_tex)
 add_dependencies(all_tests ${verify_drivers})
 add_test(NAME verify_detects_a_changed_result
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(verify_detects_a_changed_result PROPERTIES LABELS fast)
+set_tests_properties(verify_detects_a_changed_result PROPERTIES LABELS "fast;script")
 add_test(NAME verify_passes_the_committed_tree
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} clean)
-set_tests_properties(verify_passes_the_committed_tree PROPERTIES LABELS sanitize)
+set_tests_properties(verify_passes_the_committed_tree PROPERTIES LABELS compiler)
 
 # make compare (experiments/compare.cpp) on a copy of the committed tree and on
 # one with a changed wavelength and verdict.
 add_dependencies(all_tests compare)
+add_dependencies(sanitize_tests compare)
 add_test(NAME compare_names_what_differs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(compare_names_what_differs PROPERTIES LABELS "fast;sanitize")

@@ -2,10 +2,12 @@
 # make verify must catch a committed result that its data do not give. Copies
 # the committed tree (configs, data, paper, scripts) to a scratch folder
 # outside git, where scripts/verify must pass; then changes one verdict cell
-# of Figure 2 and one number of the report, and it must fail naming each file.
-# With `clean`, only the first part: the drivers over every committed result,
-# which is what the sanitizer build needs of it (each pass takes about six
-# minutes there, and the second proves nothing a compiler could change).
+# of Figure 2 and one number of the report, and `scripts/verify BUILD fig2`
+# (Figure 2's steps, the report and the paper's macros) must fail naming each
+# file. With `clean`, only the first part: the drivers over every committed
+# result, which is what another compiler's build needs of it (the second
+# proves nothing a compiler could change). make test runs no other verify:
+# the first part is make verify, on what git tracks.
 #
 #   tests/check_verify.sh SOURCE_DIR BUILD_DIR [clean]
 #   (CTest: verify_detects_a_changed_result; verify_passes_the_committed_tree)
@@ -35,7 +37,7 @@ fi
 # One verdict flipped, one figure of the report changed.
 sed -i '0,/,differs,/s//,agrees,/' "$scratch/data/fig2/verdict.csv"
 sed -i '0,/| 3\./s//| 4./' "$scratch/paper/report.md"
-if "$scratch/scripts/verify" "$build_dir" > "$scratch/changed.log" 2>&1; then
+if "$scratch/scripts/verify" "$build_dir" fig2 > "$scratch/changed.log" 2>&1; then
   cat "$scratch/changed.log"
   echo "check_verify: verify passed a tree with a changed verdict and a changed report"
   exit 1
