@@ -30,6 +30,12 @@
 // for the one-ball model (experiments/one_ball.cpp says why). The uncertainty
 // is the standard errors carried through the interpolation; the straight line
 // between two traced 0.2 to 0.8 apart in Gamma is an assumption besides.
+// Where a box has no sign change but its f/4 flight is seen to end (a run of
+// the box below its lowest f/4 Gamma lands every cycle, and the straight line
+// through the two lowest f/4 offsets keeps their sign down to that Gamma), the
+// apogee never reaches the plate's lowest point on the f/4 branch: the
+// marginal Gamma differs, and the height and its Gamma_c2 are judged at the
+// branch's lowest Gamma. Otherwise the box decides nothing yet.
 //
 // The mechanism, for f/4 as for f/2 ("the behavior is the same as that of
 // their f/2 counterparts"): t_d > t_g in the flat f/4 layer (by more than
@@ -47,6 +53,8 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "model/engine/units.hpp"
@@ -80,12 +88,16 @@ bool patterned(const std::string& c) { return c == "squares" || c == "stripes" |
 using ByGamma = std::map<double, Apogees>;
 using ByBox = std::map<double, ByGamma, std::greater<>>;
 
+// The Gammas, by box, of the traced runs whose layer lands every cycle: below
+// a box's f/4 flights, where that flight ends.
+using EveryCycle = std::map<double, std::set<double>, std::greater<>>;
+
 // The runs of one summary whose layer trace lands every other cycle, by box and Gamma.
 struct Source {
   std::string summary, name_column, trace_prefix, label;  // label: how its runs are named in the tables
 };
 
-void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, ByBox& by_box) {
+void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, ByBox& by_box, EveryCycle& every_cycle) {
   if (!std::filesystem::exists(source.summary)) return;
   const CsvTable runs = CsvTable::read(source.summary);
   for (std::size_t r = 0; r < runs.rows(); ++r) {
@@ -97,10 +109,11 @@ void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, ByBox& by
     const LayerTrace tr = read_layer_trace(path);
     const std::vector<LayerFlight> flights = layer_flights(tr.time, tr.bottom, tr.plate);
     const FlightSummary s = summarize_flights(flights, tr.period);
-    if (!lands_every_other_cycle(s)) continue;
-    p.pattern = runs.cell(r, "pattern");
     p.gamma = std::round(tr.gamma() * 1e4) / 1e4;
     p.box = runs.number(r, "box");
+    if (lands_every_cycle(s)) every_cycle[p.box].insert(p.gamma);
+    if (!lands_every_other_cycle(s)) continue;
+    p.pattern = runs.cell(r, "pattern");
     p.core_hours = runs.has("core_hours") ? runs.number(r, "core_hours") : runs.number(r, "wall_s") / 3600.0;
     p.periods = s.periods_between_collisions;
     const Apogees apogees = apogees_against_plate(flights, tr.time, tr.phase, tr.period, tr.amplitude);
@@ -128,7 +141,8 @@ int main(int argc, char** argv) {
                                          {root + "/phase_diagram/summary.csv", "point", root + "/phase_diagram/points/", "phase_diagram "}};
     std::vector<TracedRun> traced;
     ByBox by_box;
-    for (const Source& source : sources) add_f4_runs(source, traced, by_box);
+    EveryCycle every_cycle;
+    for (const Source& source : sources) add_f4_runs(source, traced, by_box, every_cycle);
     if (traced.empty()) throw std::runtime_error("no layer trace under " + root + " lands every other cycle");
     std::stable_sort(traced.begin(), traced.end(), [](const TracedRun& a, const TracedRun& b) {
       return a.box != b.box ? a.box > b.box : a.gamma < b.gamma;
@@ -200,7 +214,35 @@ int main(int argc, char** argv) {
         row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2, fixed(derived, 3), fixed(derived_error, 3),
             fixed(kTolerance * kPaperGammaC2, 3), judge(derived, kPaperGammaC2));
       }
-      if (!bracketed) {
+      // No sign change, and the f/4 flight observed to end: a run of this box
+      // below its lowest f/4 Gamma lands every cycle, and the straight line
+      // through the two lowest f/4 Gammas' offsets keeps their sign down to
+      // that run's Gamma. The apogee never reaches the plate's lowest point on
+      // the f/4 branch, so the marginal trajectory is not there: the statement
+      // differs, and the height is the branch's at its lowest Gamma.
+      std::optional<double> ends_above;  // the Gamma of that run
+      if (!bracketed && gammas.size() >= 2) {
+        const double g1 = gammas[0].first, g2 = gammas[1].first;
+        for (double g : every_cycle[box])
+          if (g < g1 && (!ends_above || g > *ends_above)) ends_above = g;
+        const double o1 = summarize_apogees(gammas[0].second).offset, o2 = summarize_apogees(gammas[1].second).offset;
+        if (ends_above && !(o1 * (o1 + (o2 - o1) / (g2 - g1) * (*ends_above - g1)) > 0.0)) ends_above.reset();
+      }
+      if (ends_above) {
+        const ApogeeSummary lowest = summarize_apogees(gammas.front().second);
+        const double g1 = gammas.front().first, derived = 4.0 * pi * pi / (2.0 * lowest.height);
+        const std::string ends = "between Gamma = " + fixed(*ends_above, 2) + " and " + fixed(g1, 2);
+        row("the marginal Gamma (apogee at the plate's lowest point)" + in_box, kPaperGammaC2,
+            "none: the f/4 flight ends " + ends + " with the apogee " + fixed(-lowest.offset, 3) +
+                " cycles before the plate's lowest point",
+            fixed(lowest.offset_error, 3), fixed(kTolerance * kPaperGammaC2, 3), "differs");
+        row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight,
+            "at the f/4 flight's lowest Gamma " + fixed(g1, 2) + ": " + fixed(lowest.height, 3),
+            fixed(lowest.height_error, 3), fixed(kTolerance * kPaperHeight, 3), judge(lowest.height, kPaperHeight));
+        row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2,
+            "at the f/4 flight's lowest Gamma: " + fixed(derived, 3), fixed(derived * lowest.height_error / lowest.height, 3),
+            fixed(kTolerance * kPaperGammaC2, 3), judge(derived, kPaperGammaC2));
+      } else if (!bracketed) {
         // The nearest approach: the Gamma whose mean offset is smallest in size.
         std::size_t nearest = 0;
         double lowest = 0.5, highest = -0.5;

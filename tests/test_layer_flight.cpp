@@ -181,6 +181,7 @@ TEST(LayerFlight, InelasticBallAtGamma3LandsEveryCycleAndItsApogeesAreExact) {
   EXPECT_EQ(sum.flights, flights.size());
   EXPECT_NEAR(sum.periods_between_collisions, 1.0, 1e-9);
   EXPECT_FALSE(lands_every_other_cycle(sum));
+  EXPECT_TRUE(lands_every_cycle(sum));
   EXPECT_LT(sum.periods_std, 1e-9);
   EXPECT_LT(sum.td_std, 1e-9);
   EXPECT_LT(sum.tg_std, 1e-9);
@@ -213,7 +214,9 @@ TEST(LayerFlight, InelasticBallAtGamma6LandsEveryOtherCycle) {
   const FlightSummary sum = summarize_flights(flights, T);
   EXPECT_NEAR(sum.periods_between_collisions, 2.0, 1e-9);
   EXPECT_TRUE(lands_every_other_cycle(sum));
+  EXPECT_FALSE(lands_every_cycle(sum));
   EXPECT_FALSE(lands_every_other_cycle(FlightSummary{}));  // no flights
+  EXPECT_FALSE(lands_every_cycle(FlightSummary{}));
   EXPECT_NEAR(sum.td_mean + sum.tg_mean, 2.0, 1e-9);
   EXPECT_NEAR(sum.td_mean, (ref[1].apogee_time - ref[0].landing) / T, 1.0 / samples_per_cycle);
 }

@@ -645,21 +645,22 @@ TEST(Sweep, AContinuationRefusesAnotherLayerAndATimeOffTheDrivePeriod) {
 // Gammas whose offsets are -3/64 and +3/64 cycles: the marginal Gamma lies
 // midway and its height is the mean of the two heights; two offsets of one sign
 // decide nothing, and neither do two offsets of opposite sign in two boxes
-// (each box is judged apart).
-void write_f4_trace(const std::string& path, double gamma, double offset) {
+// (each box is judged apart). Flights of T instead land every cycle: such a
+// run just below the f/4 flights ends their branch.
+void write_flight_trace(const std::string& path, double gamma, double offset, int periods = 2) {
   constexpr int S = 64;
   const double T = 4.0, A = gamma * T * T / (4.0 * M_PI * M_PI), w = 2.0 * M_PI / T;
-  const double apogee_phase = 0.75 + offset;
-  const double apogee_bottom = A * std::sin(2.0 * M_PI * apogee_phase) + 0.5 * T * T;  // falls g T^2/2 in T
+  const double apogee_phase = 0.75 + offset, half = 0.5 * periods * T;  // half a flight
+  const double apogee_bottom = A * std::sin(2.0 * M_PI * apogee_phase) + 0.5 * half * half;  // falls g half^2/2
   std::ostringstream o;
   o.precision(12);
   o << "# drive period T = " << T << " sqrt(D/g), amplitude A = " << A << " D; hand-made\n"
     << "sample,time,phase_over_T,plate_height,plate_velocity,layer_bottom,layer_mean,plate_contacts\n";
   for (int i = 0; i <= 8 * S; ++i) {
     const double t = i * T / S;
-    // The flight about the apogee at (2k + 1 + apogee_phase) T nearest to t.
-    const double k = std::round((t / T - 1.0 - apogee_phase) / 2.0);
-    const double ta = (2.0 * k + 1.0 + apogee_phase) * T;
+    // The flight about the apogee at (periods k + periods / 2 + apogee_phase) T nearest to t.
+    const double k = std::round((t / T - 0.5 * periods - apogee_phase) / periods);
+    const double ta = (periods * k + 0.5 * periods + apogee_phase) * T;
     const double bottom = apogee_bottom - 0.5 * (t - ta) * (t - ta);
     o << i << ',' << t << ',' << static_cast<double>(i % S) / S << ',' << A * std::sin(w * t) << ','
       << A * w * std::cos(w * t) << ',' << bottom << ',' << bottom + 3.0 << ",0\n";
@@ -667,16 +668,29 @@ void write_f4_trace(const std::string& path, double gamma, double offset) {
   write(path, o.str());
 }
 
-std::string gamma_c2_verdict(double offset_low, double offset_high, double box_high = 100.0) {
+struct HandMadeRun {
+  std::string name, pattern;
+  double box = 100.0, gamma = 0.0, offset = 0.0;
+  int periods = 2;  // drive periods per flight
+};
+
+std::string gamma_c2_verdict(const std::vector<HandMadeRun>& runs) {
   TempFolder root;
   std::filesystem::create_directories(root.path() / "fig1");
-  write(root.str("fig1/summary.csv"),
-        "panel,box,pattern,wall_s\nlow,100,flat,3600\nhigh," + std::to_string(box_high) + ",stripes,3600\n");
-  write_f4_trace(root.str("fig1/panel_low.trace.csv"), 5.5, offset_low);
-  write_f4_trace(root.str("fig1/panel_high.trace.csv"), 6.1, offset_high);
+  std::string summary = "panel,box,pattern,wall_s\n";
+  for (const HandMadeRun& r : runs) {
+    summary += r.name + ',' + std::to_string(r.box) + ',' + r.pattern + ",3600\n";
+    write_flight_trace(root.str("fig1/panel_" + r.name + ".trace.csv"), r.gamma, r.offset, r.periods);
+  }
+  write(root.str("fig1/summary.csv"), summary);
   const std::string run = driver("gamma_c2") + " --root " + root.str() + " > " + root.str("log") + " 2>&1";
   EXPECT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(root.str("log"));
   return granular::testing::read_text(root.str("gamma_c2/verdict.csv"));
+}
+
+std::string gamma_c2_verdict(double offset_low, double offset_high, double box_high = 100.0) {
+  return gamma_c2_verdict({{.name = "low", .pattern = "flat", .gamma = 5.5, .offset = offset_low},
+                           {.name = "high", .pattern = "stripes", .box = box_high, .gamma = 6.1, .offset = offset_high}});
 }
 
 CsvTable verdict_table(const std::string& text) {
@@ -714,6 +728,48 @@ TEST(GammaC2, OffsetsOfOppositeSignInTwoBoxesDecideNothing) {
   EXPECT_NE(t.cell(0, "ours").find("no sign change"), std::string::npos) << verdict;
   EXPECT_NE(t.cell(3, "ours").find("no sign change"), std::string::npos) << verdict;
   for (std::size_t r = 0; r < 6; ++r) EXPECT_EQ(t.cell(r, "verdict"), "not yet decided") << verdict;
+}
+
+TEST(GammaC2, AnF4FlightEndingBeforeItsApogeeReachesThePlatesLowestPointDiffers) {
+  // Offsets -3/64 at 5.5 and -5/64 at 6.1: the line through them is still
+  // negative at 5.3, where a run of the same box lands every cycle.
+  const std::vector<HandMadeRun> runs = {
+      {.name = "below", .pattern = "flat", .gamma = 5.3, .offset = -3.0 / 64.0, .periods = 1},
+      {.name = "low", .pattern = "flat", .gamma = 5.5, .offset = -3.0 / 64.0},
+      {.name = "high", .pattern = "stripes", .gamma = 6.1, .offset = -5.0 / 64.0}};
+  const std::string verdict = gamma_c2_verdict(runs);
+  const CsvTable t = verdict_table(verdict);
+  ASSERT_GE(t.rows(), 3u) << verdict;
+  EXPECT_NE(t.cell(0, "ours").find("none: the f/4 flight ends between Gamma = 5.30 and 5.50 with the apogee 0.047 "
+                                   "cycles before the plate's lowest point"),
+            std::string::npos)
+      << verdict;
+  EXPECT_EQ(t.cell(0, "verdict"), "differs") << verdict;
+  // The height at the branch's lowest Gamma, judged.
+  const double T = 4.0, A = 5.5 * T * T / (4.0 * M_PI * M_PI);
+  const double h = std::sin(2.0 * M_PI * (0.75 - 3.0 / 64.0)) + 0.5 * T * T / A + 1.0;
+  EXPECT_NE(t.cell(1, "ours").find("at the f/4 flight's lowest Gamma 5.50: "), std::string::npos) << verdict;
+  EXPECT_NEAR(std::stod(t.cell(1, "ours").substr(t.cell(1, "ours").rfind(' '))), h, 1e-3) << verdict;
+  EXPECT_EQ(t.cell(1, "verdict"), std::abs(h - 3.4) <= 0.05 * 3.4 ? "agrees" : "differs") << verdict;
+  // The every-cycle run is no f/4 state: neither traced nor judged.
+  EXPECT_EQ(verdict.find("panel below"), std::string::npos) << verdict;
+}
+
+TEST(GammaC2, ARunLandingEveryCycleFarBelowOrInAnotherBoxDecidesNothing) {
+  // The same f/4 flights; the line through their offsets changes sign by 4.0,
+  // so a run landing every cycle there leaves room for the marginal trajectory
+  // between; and one in another box says nothing of this box's branch.
+  for (const auto& [gamma, box] : {std::pair{4.0, 100.0}, std::pair{5.3, 40.0}}) {
+    const std::vector<HandMadeRun> runs = {
+        {.name = "below", .pattern = "flat", .box = box, .gamma = gamma, .offset = 0.0, .periods = 1},
+        {.name = "low", .pattern = "flat", .gamma = 5.5, .offset = -3.0 / 64.0},
+        {.name = "high", .pattern = "stripes", .gamma = 6.1, .offset = -5.0 / 64.0}};
+    const std::string verdict = gamma_c2_verdict(runs);
+    const CsvTable t = verdict_table(verdict);
+    ASSERT_GE(t.rows(), 3u) << verdict;
+    EXPECT_NE(t.cell(0, "ours").find("no sign change"), std::string::npos) << verdict;
+    for (std::size_t r = 0; r < 3; ++r) EXPECT_EQ(t.cell(r, "verdict"), "not yet decided") << verdict;
+  }
 }
 
 TEST(GammaC2, AnOffsetOfOneSignDecidesNothing) {

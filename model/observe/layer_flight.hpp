@@ -132,6 +132,12 @@ inline bool lands_every_other_cycle(const FlightSummary& s) {
   return s.flights > 0 && s.periods_between_collisions >= 1.75 && s.periods_between_collisions <= 2.25;
 }
 
+// A layer landing every cycle, the f/2 states (and panel (h)'s unequal pair):
+// a mean within 1/4 of 1 drive period between collisions.
+inline bool lands_every_cycle(const FlightSummary& s) {
+  return s.flights > 0 && s.periods_between_collisions >= 0.75 && s.periods_between_collisions <= 1.25;
+}
+
 // Each flight's apogee against the plate's cycle, z_p = A sin(2 pi phase):
 // the paper's f/4 marginal trajectory is the one whose apogee comes at the
 // plate's lowest point, phase 3/4 ("Transitions"; experiments/gamma_c2.cpp).
