@@ -100,10 +100,18 @@ SANITIZE := -O1 -g -fno-omit-frame-pointer -fsanitize=address -fsanitize=undefin
 SANITIZE_CMAKE := -DCMAKE_BUILD_TYPE=Sanitize $(CLANG) "-DCMAKE_C_FLAGS_SANITIZE=$(SANITIZE)" \
   "-DCMAKE_CXX_FLAGS_SANITIZE=$(SANITIZE)" "-DCMAKE_EXE_LINKER_FLAGS_SANITIZE=$(SANITIZE)" \
   "-DCMAKE_SHARED_LINKER_FLAGS_SANITIZE=$(SANITIZE)"
+# Left out there besides, by name: the long validations whose code paths
+# shorter tests take under the sanitizers too. The gas validations (pressure
+# against Carnahan-Starling, energy over 10^6 collisions: 6 minutes of a core
+# there) run the periodic gas that EngineOracle's brute-force test runs; the
+# twenty-cycle restart (4 minutes) the checkpoint and resume of the mid-cycle
+# restart and the runner-safety tests; the disordered rings' statistics
+# (1 minute) the classifier of the other pattern tests.
+SANITIZE_SKIP := ^Validation\.(CollisionalPressure|ElasticHardSpheres)|^Determinism\.TwentyCyclesStraight|^ClassifyPatternAt\.DisorderedRingsPass
 test-sanitize: deps
 	$(call build-tests,build-asan,$(SANITIZE_CMAKE),sanitize_tests)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest -L sanitize --output-on-failure -j $(JOBS) --timeout 1800
+	  ctest -L sanitize -E '$(SANITIZE_SKIP)' --output-on-failure -j $(JOBS) --timeout 1800
 
 # Whether the gcc and the clang builds agree in distribution (their bits do
 # not): three seeds of a short scene with each, collisions per sphere per cycle

@@ -20,7 +20,7 @@ target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SO
 
 # The sanitizer build (make test-sanitize) runs the tests labelled "sanitize":
 # the default suite but for these executables, which run large scenes (a
-# Figure 1 scene at full size, a settled bed of 5000 spheres for 100 time units,
+# Figure 1 scene at full size, a settled bed of 2000 spheres for 100 time units,
 # the Figure 1 pipeline over tens of cycles) or whole quick presets of the
 # sweep drivers. Under the sanitizers at -O1 they take 15 minutes (the full-size
 # scene), 9 (the two Figure 1 regressions), more than 12 (the settled bed,
