@@ -58,7 +58,7 @@ void mechanism(const Sweep& sweep, const std::vector<Ramp>& ramps, double core_h
   int flat = 0, flat_ok = 0, patterns = 0, patterns_ok = 0;
   for (const Ramp& ramp : ramps)
     for (const RampStep& step : ramp.steps) {
-      const std::string path = sweep.out_dir + "/points/" + step.point + ".trace.csv";
+      const std::string path = point_paths(sweep.out_dir, step.point).trace;
       if (!std::filesystem::exists(path)) continue;
       const LayerTrace tr = read_layer_trace(path);
       const FlightSummary f = summarize_flights(layer_flights(tr.time, tr.bottom, tr.plate), tr.period);

@@ -62,6 +62,7 @@
 #include "model/io/csv_table.hpp"
 #include "model/observe/layer_flight.hpp"
 #include "model/run/point.hpp"
+#include "model/run/sweep.hpp"
 
 using namespace granular;
 
@@ -94,8 +95,16 @@ using EveryCycle = std::map<double, std::set<double>, std::greater<>>;
 
 // The runs of one summary whose layer trace lands every other cycle, by box and Gamma.
 struct Source {
-  std::string summary, name_column, trace_prefix, label;  // label: how its runs are named in the tables
+  std::string summary, name_column, label;  // label: how its runs are named in the tables
+  std::function<std::string(const std::string&)> trace;  // a run's trace, by its name
 };
+
+// A sweep claim's: ROOT/CLAIM/summary.csv and each point's trace (point_paths).
+Source sweep_source(const std::string& root, const std::string& claim) {
+  const std::string out_dir = root + "/" + claim;
+  return {out_dir + "/summary.csv", "point", claim + " ",
+          [out_dir](const std::string& name) { return point_paths(out_dir, name).trace; }};
+}
 
 void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, ByBox& by_box, EveryCycle& every_cycle) {
   if (!std::filesystem::exists(source.summary)) return;
@@ -103,7 +112,7 @@ void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, ByBox& by
   for (std::size_t r = 0; r < runs.rows(); ++r) {
     TracedRun p;
     const std::string name = runs.cell(r, source.name_column);
-    const std::string path = source.trace_prefix + name + ".trace.csv";
+    const std::string path = source.trace(name);
     p.name = source.label + name;
     if (!std::filesystem::exists(path)) continue;
     const LayerTrace tr = read_layer_trace(path);
@@ -135,10 +144,10 @@ int main(int argc, char** argv) {
     // Every recorded run with a layer trace: the Figure 1 traced, and the
     // points of the sweeps that reach the f/4 states (model/run/sweep.cpp
     // writes their traces).
-    const std::vector<Source> sources = {{root + "/fig1/summary.csv", "panel", root + "/fig1/panel_", "panel "},
-                                         {root + "/panel_f/summary.csv", "point", root + "/panel_f/points/", "panel_f "},
-                                         {root + "/f4_flight/summary.csv", "point", root + "/f4_flight/points/", "f4_flight "},
-                                         {root + "/phase_diagram/summary.csv", "point", root + "/phase_diagram/points/", "phase_diagram "}};
+    const Source fig1{root + "/fig1/summary.csv", "panel", "panel ",
+                      [root](const std::string& panel) { return root + "/fig1/panel_" + panel + ".trace.csv"; }};
+    const std::vector<Source> sources = {fig1, sweep_source(root, "panel_f"), sweep_source(root, "f4_flight"),
+                                         sweep_source(root, "phase_diagram")};
     std::vector<TracedRun> traced;
     ByBox by_box;
     EveryCycle every_cycle;

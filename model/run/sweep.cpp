@@ -264,11 +264,13 @@ std::size_t find_point(const Sweep& sweep, const std::string& name_or_index) {
                            "': give a name from `list` or an index 0 .. " + std::to_string(sweep.points.size() - 1));
 }
 
-PointPaths point_paths(const Sweep& sweep, const SweepPoint& point) {
-  const std::string stem = sweep.out_dir + "/points/" + point.name;
-  return {sweep.out_dir + "/runs/" + point.name, stem + ".row.csv", stem + ".states.csv", stem + ".h5",
-          stem + ".trace.csv", stem + ".provenance"};
+PointPaths point_paths(const std::string& out_dir, const std::string& name) {
+  const std::string stem = out_dir + "/points/" + name;
+  return {out_dir + "/runs/" + name, stem + ".row.csv", stem + ".states.csv", stem + ".h5", stem + ".trace.csv",
+          stem + ".provenance"};
 }
+
+PointPaths point_paths(const Sweep& sweep, const SweepPoint& point) { return point_paths(sweep.out_dir, point.name); }
 
 bool point_recorded(const Sweep& sweep, const SweepPoint& point) {
   const std::string row = point_paths(sweep, point).row;

@@ -66,10 +66,14 @@ struct Sweep {
 // The index of a point by name or by number; throws naming the sweep otherwise.
 [[nodiscard]] std::size_t find_point(const Sweep& sweep, const std::string& name_or_index);
 
+// Where a point's outputs go: under OUT_DIR (ROOT/CLAIM), runs/NAME/ and
+// points/NAME.*. The second form serves a driver that reads a claim's points
+// by the names its summary lists, without loading its sweep.
 struct PointPaths {
   std::string folder, row, states, fields, trace, provenance;
 };
 [[nodiscard]] PointPaths point_paths(const Sweep& sweep, const SweepPoint& point);
+[[nodiscard]] PointPaths point_paths(const std::string& out_dir, const std::string& name);
 
 // Recorded: its row says settled, or that it ran the point's cap (the sweep's
 // cap now, so that raising it sends the point on).
