@@ -242,8 +242,8 @@ int main(int argc, char** argv) {
         const double g1 = gammas.front().first, derived = 4.0 * pi * pi / (2.0 * lowest.height);
         const std::string ends = "between Gamma = " + fixed(*ends_above, 2) + " and " + fixed(g1, 2);
         row("the marginal Gamma (apogee at the plate's lowest point)" + in_box, kPaperGammaC2,
-            "none: the f/4 flight ends " + ends + " with the apogee " + fixed(-lowest.offset, 3) +
-                " cycles before the plate's lowest point",
+            "none: the f/4 flight ends " + ends + " with the apogee " + fixed(std::abs(lowest.offset), 3) +
+                (lowest.offset < 0.0 ? " cycles before" : " cycles after") + " the plate's lowest point",
             fixed(lowest.offset_error, 3), fixed(kTolerance * kPaperGammaC2, 3), "differs");
         row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight,
             "at the f/4 flight's lowest Gamma " + fixed(g1, 2) + ": " + fixed(lowest.height, 3),
