@@ -37,7 +37,7 @@ test: build
 	cd $(BUILD) && ctest -L fast --output-on-failure -j $(JOBS) --timeout 900
 
 # Every summary, verdict and the report recomputed from the committed data
-# alone (no simulation; seconds): fails if any differs from what is committed.
+# alone (no simulation; 2 minutes of a core): fails if any differs from what is committed.
 verify: build
 	scripts/verify $(BUILD)
 

@@ -23,7 +23,7 @@ target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SO
 # Figure 1 scene at full size, a settled bed of 2000 spheres for 100 time units,
 # the Figure 1 pipeline over tens of cycles) or whole quick presets of the
 # sweep drivers. Under the sanitizers at -O1 they take 15 minutes (the full-size
-# scene), 9 (the two Figure 1 regressions), more than 12 (the settled bed,
+# scene), 9 (the two Figure 1 regressions), more than 12 (the settled bed at 5000 spheres,
 # stopped there) and 2 (test_sweep) on the 2-core machine, and CI's budget of
 # 30 minutes (docs/testing.md) holds only without them; the engine's paths
 # they take are those the small scenes of the other tests take.
