@@ -133,6 +133,121 @@ void add_f4_runs(const Source& source, std::vector<TracedRun>& traced, ByBox& by
   }
 }
 
+// One box's f/4 branch: the pooled apogees of each Gamma summarised, lowest Gamma first.
+using Branch = std::vector<std::pair<double, ApogeeSummary>>;
+
+Branch summarize_branch(const ByGamma& by_gamma) {
+  Branch branch;
+  for (const auto& [gamma, apogees] : by_gamma) branch.emplace_back(gamma, summarize_apogees(apogees));
+  return branch;
+}
+
+// ROOT/gamma_c2/verdict.csv as it is written, each row printed too.
+struct Verdict {
+  std::ostringstream csv;
+  double core_hours = 0.0;  // of every traced run read
+
+  void row(const std::string& statement, double paper, const std::string& ours, const std::string& uncertainty,
+           const std::string& tolerance, const std::string& verdict) {
+    csv << statement << ',' << fixed(paper, 4) << ',' << ours << ',' << uncertainty << ',' << tolerance << ','
+        << verdict << ',' << core_hours << '\n';
+    std::printf("%-58s paper %.3f, ours %s +- %s (tolerance %s): %s\n", statement.c_str(), paper, ours.c_str(),
+                uncertainty.c_str(), tolerance.c_str(), verdict.c_str());
+  }
+};
+
+const char* judge(double ours, double paper) {
+  return std::abs(ours - paper) <= kTolerance * paper ? "agrees" : "differs";
+}
+
+std::string tolerance_of(double paper) { return fixed(kTolerance * paper, 3); }
+
+// The first sign change of the mean offset between two Gammas adjacent on the
+// branch, lowest first, judged linear in Gamma between them. False if none.
+bool judge_sign_change(const Branch& branch, const std::string& in_box, Verdict& v) {
+  for (std::size_t i = 0; i + 1 < branch.size(); ++i) {
+    const auto& [g1, a1] = branch[i];
+    const auto& [g2, a2] = branch[i + 1];
+    if (!(a1.offset < 0.0 && a2.offset >= 0.0) && !(a1.offset > 0.0 && a2.offset <= 0.0)) continue;
+    const double dg = g2 - g1, den = a1.offset - a2.offset;
+    const double w = a1.offset / den;  // 0 at g1, 1 at g2
+    const double gamma = g1 + w * dg;
+    const double d1 = dg * -a2.offset / (den * den), d2 = dg * a1.offset / (den * den);
+    const double gamma_error = std::hypot(d1 * a1.offset_error, d2 * a2.offset_error);
+    const double h = a1.height + w * (a2.height - a1.height);
+    const double h_error = std::sqrt(std::pow((1.0 - w) * a1.height_error, 2) + std::pow(w * a2.height_error, 2) +
+                                     std::pow((a2.height - a1.height) * gamma_error / dg, 2));
+    const double derived = 4.0 * pi * pi / (2.0 * h), derived_error = derived * h_error / h;
+    const std::string between = "between Gamma = " + fixed(g1, 2) + " and " + fixed(g2, 2);
+    v.row("the marginal Gamma (apogee at the plate's lowest point)" + in_box + " " + between, kPaperGammaC2,
+          fixed(gamma, 3), fixed(gamma_error, 3), tolerance_of(kPaperGammaC2), judge(gamma, kPaperGammaC2));
+    v.row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight, fixed(h, 3), fixed(h_error, 3),
+          tolerance_of(kPaperHeight), judge(h, kPaperHeight));
+    v.row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2, fixed(derived, 3),
+          fixed(derived_error, 3), tolerance_of(kPaperGammaC2), judge(derived, kPaperGammaC2));
+    return true;
+  }
+  return false;
+}
+
+// Where a branch without a sign change is seen to end: the highest Gamma below
+// its lowest at which a run of the box lands every cycle, provided the
+// straight line through the two lowest offsets keeps their sign down to it
+// (else the sign could still change in between, and nothing is known).
+std::optional<double> where_branch_ends(const Branch& branch, const std::set<double>& landing_every_cycle) {
+  if (branch.size() < 2) return std::nullopt;
+  const auto& [g1, a1] = branch[0];
+  const auto& [g2, a2] = branch[1];
+  std::optional<double> ends_above;
+  for (double g : landing_every_cycle)
+    if (g < g1 && (!ends_above || g > *ends_above)) ends_above = g;
+  const double o1 = a1.offset, o2 = a2.offset;
+  if (ends_above && !(o1 * (o1 + (o2 - o1) / (g2 - g1) * (*ends_above - g1)) > 0.0)) return std::nullopt;
+  return ends_above;
+}
+
+// The apogee never reaches the plate's lowest point on the f/4 branch, so the
+// marginal trajectory is not there: the statement differs, and the height is
+// the branch's at its lowest Gamma.
+void judge_branch_end(const Branch& branch, double ends_above, const std::string& in_box, Verdict& v) {
+  const auto& [g1, lowest] = branch.front();
+  const double derived = 4.0 * pi * pi / (2.0 * lowest.height);
+  const std::string ends = "between Gamma = " + fixed(ends_above, 2) + " and " + fixed(g1, 2);
+  v.row("the marginal Gamma (apogee at the plate's lowest point)" + in_box, kPaperGammaC2,
+        "none: the f/4 flight ends " + ends + " with the apogee " + fixed(std::abs(lowest.offset), 3) +
+            (lowest.offset < 0.0 ? " cycles before" : " cycles after") + " the plate's lowest point",
+        fixed(lowest.offset_error, 3), tolerance_of(kPaperGammaC2), "differs");
+  v.row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight,
+        "at the f/4 flight's lowest Gamma " + fixed(g1, 2) + ": " + fixed(lowest.height, 3),
+        fixed(lowest.height_error, 3), tolerance_of(kPaperHeight), judge(lowest.height, kPaperHeight));
+  v.row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2,
+        "at the f/4 flight's lowest Gamma: " + fixed(derived, 3), fixed(derived * lowest.height_error / lowest.height, 3),
+        tolerance_of(kPaperGammaC2), judge(derived, kPaperGammaC2));
+}
+
+// Neither a sign change nor an end: the nearest approach (the Gamma whose mean
+// offset is smallest in size) is reported, and nothing is decided yet.
+void judge_nearest_approach(const Branch& branch, const std::string& in_box, Verdict& v) {
+  std::size_t nearest = 0;
+  double lowest = 0.5, highest = -0.5;
+  for (std::size_t i = 0; i < branch.size(); ++i) {
+    const double o = branch[i].second.offset;
+    lowest = std::min(lowest, o), highest = std::max(highest, o);
+    if (std::abs(o) < std::abs(branch[nearest].second.offset)) nearest = i;
+  }
+  const ApogeeSummary& h = branch[nearest].second;
+  const std::string ours = "no sign change: offset " + fixed(lowest, 3) + " to " + fixed(highest, 3) +
+                           " cycles over Gamma = " + fixed(branch.front().first, 2) + " to " +
+                           fixed(branch.back().first, 2) + "; nearest at Gamma = " + fixed(branch[nearest].first, 2);
+  v.row("the marginal Gamma (apogee at the plate's lowest point)" + in_box, kPaperGammaC2, ours, "",
+        tolerance_of(kPaperGammaC2), "not yet decided");
+  v.row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight, "at the nearest: " + fixed(h.height, 3),
+        fixed(h.height_error, 3), tolerance_of(kPaperHeight), "not yet decided");
+  v.row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2,
+        "at the nearest: " + fixed(4.0 * pi * pi / (2.0 * h.height), 3), "", tolerance_of(kPaperGammaC2),
+        "not yet decided");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -181,115 +296,40 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(root + "/gamma_c2");
     write_text_atomically(root + "/gamma_c2/summary.csv", used.str());
 
-    std::ostringstream v;
-    v << "# the f/4 marginal trajectory in the simulation (experiments/gamma_c2.cpp): Gamma dimensionless, heights "
-         "in A; tolerance 5 % of the paper's value; cost in core-hours (the Figure 1 runs whose traces it reads)\n"
-      << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
-    const auto row = [&](const std::string& statement, double paper, const std::string& ours,
-                         const std::string& uncertainty, const std::string& tolerance, const std::string& verdict) {
-      v << statement << ',' << fixed(paper, 4) << ',' << ours << ',' << uncertainty << ',' << tolerance << ','
-        << verdict << ',' << core_hours << '\n';
-      std::printf("%-58s paper %.3f, ours %s +- %s (tolerance %s): %s\n", statement.c_str(), paper, ours.c_str(),
-                  uncertainty.c_str(), tolerance.c_str(), verdict.c_str());
-    };
-    const auto judge = [](double ours, double paper) {
-      return std::abs(ours - paper) <= kTolerance * paper ? "agrees" : "differs";
-    };
-    // The sign change of the pooled offset within one box, lowest Gamma first:
-    // the bottom's flight depends on the box (experiments/f4_flight.cpp).
+    Verdict v;
+    v.core_hours = core_hours;
+    v.csv << "# the f/4 marginal trajectory in the simulation (experiments/gamma_c2.cpp): Gamma dimensionless, heights "
+             "in A; tolerance 5 % of the paper's value; cost in core-hours (the Figure 1 runs whose traces it reads)\n"
+          << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
+    // Each box apart, the paper's 100 D first: the bottom's flight depends on
+    // the box (experiments/f4_flight.cpp).
     for (const auto& [box, by_gamma] : by_box) {
-      const std::vector<std::pair<double, Apogees>> gammas(by_gamma.begin(), by_gamma.end());
+      const Branch branch = summarize_branch(by_gamma);
       const std::string in_box = " in L = " + fixed(box, 0) + " D";
-      bool bracketed = false;
-      for (std::size_t i = 0; i + 1 < gammas.size() && !bracketed; ++i) {
-        const ApogeeSummary a1 = summarize_apogees(gammas[i].second), a2 = summarize_apogees(gammas[i + 1].second);
-        if (!(a1.offset < 0.0 && a2.offset >= 0.0) && !(a1.offset > 0.0 && a2.offset <= 0.0)) continue;
-        bracketed = true;
-        const double g1 = gammas[i].first, g2 = gammas[i + 1].first, dg = g2 - g1, den = a1.offset - a2.offset;
-        const double w = a1.offset / den;  // 0 at g1, 1 at g2
-        const double gamma = g1 + w * dg;
-        const double d1 = dg * -a2.offset / (den * den), d2 = dg * a1.offset / (den * den);
-        const double gamma_error = std::hypot(d1 * a1.offset_error, d2 * a2.offset_error);
-        const double h = a1.height + w * (a2.height - a1.height);
-        const double h_error =
-            std::sqrt(std::pow((1.0 - w) * a1.height_error, 2) + std::pow(w * a2.height_error, 2) +
-                      std::pow((a2.height - a1.height) * gamma_error / dg, 2));
-        const double derived = 4.0 * pi * pi / (2.0 * h), derived_error = derived * h_error / h;
-        const std::string between = "between Gamma = " + fixed(g1, 2) + " and " + fixed(g2, 2);
-        row("the marginal Gamma (apogee at the plate's lowest point)" + in_box + " " + between, kPaperGammaC2, fixed(gamma, 3),
-            fixed(gamma_error, 3), fixed(kTolerance * kPaperGammaC2, 3), judge(gamma, kPaperGammaC2));
-        row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight, fixed(h, 3), fixed(h_error, 3),
-            fixed(kTolerance * kPaperHeight, 3), judge(h, kPaperHeight));
-        row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2, fixed(derived, 3), fixed(derived_error, 3),
-            fixed(kTolerance * kPaperGammaC2, 3), judge(derived, kPaperGammaC2));
-      }
-      // No sign change, and the f/4 flight observed to end: a run of this box
-      // below its lowest f/4 Gamma lands every cycle, and the straight line
-      // through the two lowest f/4 Gammas' offsets keeps their sign down to
-      // that run's Gamma. The apogee never reaches the plate's lowest point on
-      // the f/4 branch, so the marginal trajectory is not there: the statement
-      // differs, and the height is the branch's at its lowest Gamma.
-      std::optional<double> ends_above;  // the Gamma of that run
-      if (!bracketed && gammas.size() >= 2) {
-        const double g1 = gammas[0].first, g2 = gammas[1].first;
-        for (double g : every_cycle[box])
-          if (g < g1 && (!ends_above || g > *ends_above)) ends_above = g;
-        const double o1 = summarize_apogees(gammas[0].second).offset, o2 = summarize_apogees(gammas[1].second).offset;
-        if (ends_above && !(o1 * (o1 + (o2 - o1) / (g2 - g1) * (*ends_above - g1)) > 0.0)) ends_above.reset();
-      }
-      if (ends_above) {
-        const ApogeeSummary lowest = summarize_apogees(gammas.front().second);
-        const double g1 = gammas.front().first, derived = 4.0 * pi * pi / (2.0 * lowest.height);
-        const std::string ends = "between Gamma = " + fixed(*ends_above, 2) + " and " + fixed(g1, 2);
-        row("the marginal Gamma (apogee at the plate's lowest point)" + in_box, kPaperGammaC2,
-            "none: the f/4 flight ends " + ends + " with the apogee " + fixed(std::abs(lowest.offset), 3) +
-                (lowest.offset < 0.0 ? " cycles before" : " cycles after") + " the plate's lowest point",
-            fixed(lowest.offset_error, 3), fixed(kTolerance * kPaperGammaC2, 3), "differs");
-        row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight,
-            "at the f/4 flight's lowest Gamma " + fixed(g1, 2) + ": " + fixed(lowest.height, 3),
-            fixed(lowest.height_error, 3), fixed(kTolerance * kPaperHeight, 3), judge(lowest.height, kPaperHeight));
-        row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2,
-            "at the f/4 flight's lowest Gamma: " + fixed(derived, 3), fixed(derived * lowest.height_error / lowest.height, 3),
-            fixed(kTolerance * kPaperGammaC2, 3), judge(derived, kPaperGammaC2));
-      } else if (!bracketed) {
-        // The nearest approach: the Gamma whose mean offset is smallest in size.
-        std::size_t nearest = 0;
-        double lowest = 0.5, highest = -0.5;
-        for (std::size_t i = 0; i < gammas.size(); ++i) {
-          const double o = summarize_apogees(gammas[i].second).offset;
-          lowest = std::min(lowest, o), highest = std::max(highest, o);
-          if (std::abs(o) < std::abs(summarize_apogees(gammas[nearest].second).offset)) nearest = i;
-        }
-        const ApogeeSummary h = summarize_apogees(gammas[nearest].second);
-        const std::string ours = "no sign change: offset " + fixed(lowest, 3) + " to " + fixed(highest, 3) +
-                                 " cycles over Gamma = " + fixed(gammas.front().first, 2) + " to " +
-                                 fixed(gammas.back().first, 2) + "; nearest at Gamma = " +
-                                 fixed(gammas[nearest].first, 2);
-        row("the marginal Gamma (apogee at the plate's lowest point)" + in_box, kPaperGammaC2, ours, "",
-            fixed(kTolerance * kPaperGammaC2, 3), "not yet decided");
-        row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight,
-            "at the nearest: " + fixed(h.height, 3), fixed(h.height_error, 3), fixed(kTolerance * kPaperHeight, 3),
-            "not yet decided");
-        row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2,
-            "at the nearest: " + fixed(4.0 * pi * pi / (2.0 * h.height), 3), "", fixed(kTolerance * kPaperGammaC2, 3),
-            "not yet decided");
-      }
+      if (judge_sign_change(branch, in_box, v)) continue;
+      const auto landing = every_cycle.find(box);
+      const std::optional<double> ends_above =
+          landing == every_cycle.end() ? std::nullopt : where_branch_ends(branch, landing->second);
+      if (ends_above)
+        judge_branch_end(branch, *ends_above, in_box, v);
+      else
+        judge_nearest_approach(branch, in_box, v);
     }
     // The mechanism: flat layers decay longer than they grow; patterns centre the apogee.
     for (const TracedRun& p : traced) {
       const std::string where =
           p.name + "; Gamma = " + fixed(p.gamma, 2) + "; L = " + fixed(p.box, 0) + " D; " + p.pattern;
       if (p.pattern == "flat")
-        v << "t_d > t_g in the flat f/4 layer: " << where << ",yes,t_d - t_g = " << fixed(p.flight.td_minus_tg, 4)
+        v.csv << "t_d > t_g in the flat f/4 layer: " << where << ",yes,t_d - t_g = " << fixed(p.flight.td_minus_tg, 4)
           << " T," << fixed(p.flight.td_minus_tg_error, 4) << ",above twice its error,"
           << (p.flight.td_minus_tg > 2.0 * p.flight.td_minus_tg_error ? "agrees" : "differs") << ',' << p.core_hours << '\n';
       else if (patterned(p.pattern))
-        v << "t_d = t_g in the f/4 patterns: " << where << ",yes,t_d - t_g = " << fixed(p.flight.td_minus_tg, 4)
+        v.csv << "t_d = t_g in the f/4 patterns: " << where << ",yes,t_d - t_g = " << fixed(p.flight.td_minus_tg, 4)
           << " T," << fixed(p.flight.td_minus_tg_error, 4) << ',' << fixed(kCenteredWithin, 2) << " T,"
           << (std::abs(p.flight.td_minus_tg) <= kCenteredWithin ? "agrees" : "differs") << ',' << p.core_hours
           << '\n';
     }
-    write_text_atomically(root + "/gamma_c2/verdict.csv", v.str());
+    write_text_atomically(root + "/gamma_c2/verdict.csv", v.csv.str());
     std::printf("%s/gamma_c2/verdict.csv written (%zu runs in %zu boxes)\n", root.c_str(), traced.size(),
                 by_box.size());
     return 0;
