@@ -29,6 +29,16 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
 
+# Precompiled headers: the external headers that nearly every file includes
+# (Eigen, the standard library; CLI11 for the drivers, GoogleTest for the
+# tests) parsed once per family of targets with the same flags (the drivers,
+# experiments/; the tests, tests/) instead of once per file. They cut CI's
+# builds by minutes (docs/testing.md). Off, every file parses its own
+# includes, which checks that each includes what it uses.
+option(GRANULAR_PRECOMPILED_HEADERS "precompile the common external headers of the drivers and the tests" ON)
+set(GRANULAR_COMMON_HEADERS <Eigen/Core> <Eigen/Geometry> <algorithm> <cmath> <cstdint> <filesystem> <functional>
+    <limits> <map> <optional> <sstream> <string> <vector>)
+
 # The claims, from configs/claims.csv (the one place a claim is registered):
 # those with a sweep of their own and those judged from other claims' points
 # (an empty sweep). Their drivers are built in experiments/, and tests/ runs

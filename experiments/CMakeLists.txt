@@ -1,31 +1,43 @@
 # One small driver per claim, plus the general runner.
-add_executable(granular granular.cpp)
-target_link_libraries(granular PRIVATE granular_model CLI11::CLI11)
-add_executable(fig1 fig1.cpp)
-target_link_libraries(fig1 PRIVATE granular_model CLI11::CLI11)
-add_executable(cost_error cost_error.cpp)
-target_link_libraries(cost_error PRIVATE granular_model CLI11::CLI11)
-add_executable(fig4 fig4.cpp)
-target_link_libraries(fig4 PRIVATE granular_model CLI11::CLI11)
-add_executable(one_ball one_ball.cpp)
-target_link_libraries(one_ball PRIVATE granular_model CLI11::CLI11)
-add_executable(report report.cpp)
-target_link_libraries(report PRIVATE granular_model CLI11::CLI11)
-add_executable(same_result same_result.cpp)
-target_link_libraries(same_result PRIVATE granular_model)
-add_executable(compare compare.cpp)
-target_link_libraries(compare PRIVATE granular_model CLI11::CLI11)
-add_executable(paper_tex paper_tex.cpp)
-target_link_libraries(paper_tex PRIVATE granular_model CLI11::CLI11)
+#
+# The drivers hold no hot loop: the engine and the measurements they call are
+# the library's, built at -O3. Their own files are command lines, tables and
+# verdicts, so they are built at -O1, which halves the build of those that
+# parse their command line with CLI11 (its inline code is most of it) and
+# gives the same bits: no optimisation level contracts or reassociates
+# floating-point arithmetic (-ffp-contract=off, no -ffast-math).
+#
+# granular_driver(NAME [CLI11]): CLI11 for a driver that parses its own command
+# line with CLI11. Those share one precompiled header, the runner's, CLI11 in
+# it (GRANULAR_PRECOMPILED_HEADERS). The sweep drivers' command line is
+# model/run/sweep_cli.cpp's: loading that header would cost them more than
+# their own includes do.
+function(granular_driver name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE granular_model)
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  if(ARGN STREQUAL "CLI11")
+    target_link_libraries(${name} PRIVATE CLI11::CLI11)
+    if(GRANULAR_PRECOMPILED_HEADERS AND name STREQUAL "granular")
+      target_precompile_headers(granular PRIVATE <CLI/CLI.hpp> ${GRANULAR_COMMON_HEADERS})
+    elseif(GRANULAR_PRECOMPILED_HEADERS)
+      target_precompile_headers(${name} REUSE_FROM granular)
+    endif()
+  endif()
+endfunction()
 
-# A driver per claim with a sweep of its own (configs/claims.csv), one file each.
+foreach(driver IN ITEMS granular fig1 cost_error fig4 one_ball report compare paper_tex)
+  granular_driver(${driver} CLI11)
+endforeach()
+granular_driver(same_result)
+
+# A driver per claim with a sweep of its own (configs/claims.csv), one file
+# each; their command line is model/run/sweep_cli.hpp.
 foreach(claim IN LISTS GRANULAR_SWEEP_CLAIMS)
-  add_executable(${claim} ${claim}.cpp)
-  target_link_libraries(${claim} PRIVATE granular_model)
+  granular_driver(${claim})
 endforeach()
 
 # A driver per claim judged from other claims' points (an empty sweep), reading ROOT.
 foreach(claim IN LISTS GRANULAR_DERIVED_CLAIMS)
-  add_executable(${claim} ${claim}.cpp)
-  target_link_libraries(${claim} PRIVATE granular_model CLI11::CLI11)
+  granular_driver(${claim} CLI11)
 endforeach()

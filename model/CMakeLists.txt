@@ -29,6 +29,9 @@ target_link_libraries(granular_observe PUBLIC granular_engine granular_io GSL::g
 
 granular_part(run)
 target_link_libraries(granular_run PUBLIC granular_observe tomlplusplus::tomlplusplus CLI11::CLI11)
+# The sweep drivers' command line holds no hot loop: -O1, as the drivers
+# (experiments/CMakeLists.txt says why), which halves its build.
+set_source_files_properties(run/sweep_cli.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
 
 granular_part(theory)
 target_link_libraries(granular_theory PUBLIC GSL::gsl)

@@ -13,10 +13,18 @@ add_library(granular_reference STATIC ${reference_sources})
 target_link_libraries(granular_reference PUBLIC GSL::gsl)
 target_include_directories(granular_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 
+# Every test has the flags of test_support, so that one precompiled header
+# serves them all (GRANULAR_PRECOMPILED_HEADERS): the paths a test needs are
+# defined for every test. The executables the tests run end to end are the
+# runner's (GRANULAR_EXECUTABLE) and the claim drivers' (GRANULAR_DRIVER_DIR).
 add_library(test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support.cpp)
 target_link_libraries(test_support PUBLIC granular_reference granular_model GTest::gtest)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_support PUBLIC GRANULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           GRANULAR_EXECUTABLE="$<TARGET_FILE:granular>" GRANULAR_DRIVER_DIR="$<TARGET_FILE_DIR:fig2>")
+if(GRANULAR_PRECOMPILED_HEADERS)
+  target_precompile_headers(test_support PRIVATE <gtest/gtest.h> ${GRANULAR_COMMON_HEADERS})
+endif()
 
 # The sanitizer build (make test-sanitize) runs the tests labelled "sanitize":
 # the default suite but for these executables, which run large scenes (a
@@ -41,6 +49,9 @@ foreach(src IN LISTS test_sources slow_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE test_support GTest::gtest_main)
+  if(GRANULAR_PRECOMPILED_HEADERS)
+    target_precompile_headers(${name} REUSE_FROM test_support)
+  endif()
   add_dependencies(all_tests ${name})
   if(src IN_LIST slow_sources)
     gtest_discover_tests(${name} PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
@@ -54,15 +65,13 @@ foreach(src IN LISTS test_sources slow_sources)
   endif()
 endforeach()
 
-# The claim drivers that tests run end to end through their command line, in
-# the folder that holds them all.
-target_compile_definitions(test_sweep PRIVATE GRANULAR_DRIVER_DIR="$<TARGET_FILE_DIR:fig2>")
+# The claim drivers that tests run end to end through their command line
+# (GRANULAR_DRIVER_DIR), built first.
 add_dependencies(test_sweep ${GRANULAR_SWEEP_CLAIMS} ${GRANULAR_DERIVED_CLAIMS})
 
-# The tests of the granular runner's command line start the executable itself,
-# named here, and need it built first.
+# The tests of the granular runner's command line start the executable itself
+# (GRANULAR_EXECUTABLE), and need it built first.
 foreach(name test_granular_cli test_kill_resume)
-  target_compile_definitions(${name} PRIVATE GRANULAR_EXECUTABLE="$<TARGET_FILE:granular>")
   add_dependencies(${name} granular)
 endforeach()
 
