@@ -106,8 +106,11 @@ SANITIZE_CMAKE := -DCMAKE_BUILD_TYPE=Sanitize $(CLANG) "-DCMAKE_C_FLAGS_SANITIZE
 # there) run the periodic gas that EngineOracle's brute-force test runs; the
 # twenty-cycle restart (4 minutes) the checkpoint and resume of the mid-cycle
 # restart and the runner-safety tests; the disordered rings' statistics
-# (1 minute) the classifier of the other pattern tests.
-SANITIZE_SKIP := ^Validation\.(CollisionalPressure|ElasticHardSpheres)|^Determinism\.TwentyCyclesStraight|^ClassifyPatternAt\.DisorderedRingsPass
+# (1 minute) the classifier of the other pattern tests; the dense column (4
+# minutes, 13 times its Release time: millions of contacts in a chattering
+# stack) the slow pair and plate contacts of a resting stack, which the
+# layers of the determinism and restart tests make each time they land.
+SANITIZE_SKIP := ^Validation\.(CollisionalPressure|ElasticHardSpheres)|^Determinism\.TwentyCyclesStraight|^ClassifyPatternAt\.DisorderedRingsPass|^HardCases\.DenseColumn
 test-sanitize: deps
 	$(call build-tests,build-asan,$(SANITIZE_CMAKE),sanitize_tests)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \

@@ -45,6 +45,19 @@ set(not_sanitized test_full_size_smoke test_settled_bed test_fig1_regression tes
 add_custom_target(all_tests)
 add_custom_target(sanitize_tests)
 
+# CTest starts the costliest tests first (COST), so that none of the longest
+# starts last and runs alone at the end of a parallel suite: a clean clone has
+# no timings of an earlier run to order them by. The cost is about the seconds
+# of one core its longest test takes in Release, per executable (CTest sets a
+# property on every test an executable holds).
+set(cost_test_settled_bed 120)
+set(cost_test_layer_record 60)
+set(cost_test_full_size_smoke 55)
+set(cost_test_determinism 50)
+set(cost_test_engine_oracle 45)
+set(cost_test_runner_safety 30)
+set(cost_test_fig1_regression 30)
+
 foreach(src IN LISTS test_sources slow_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -53,14 +66,18 @@ foreach(src IN LISTS test_sources slow_sources)
     target_precompile_headers(${name} REUSE_FROM test_support)
   endif()
   add_dependencies(all_tests ${name})
+  set(cost 0)
+  if(DEFINED cost_${name})
+    set(cost ${cost_${name}})
+  endif()
   if(src IN_LIST slow_sources)
     gtest_discover_tests(${name} PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
   elseif(name IN_LIST not_sanitized)
-    gtest_discover_tests(${name} PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES LABELS fast COST ${cost} DISCOVERY_TIMEOUT 60)
   else()
     # LABELS twice: gtest_discover_tests flattens a list-valued property (CMake
     # issue 17812), and CTest adds the labels of repeated LABELS up.
-    gtest_discover_tests(${name} PROPERTIES LABELS fast LABELS sanitize DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES LABELS fast LABELS sanitize COST ${cost} DISCOVERY_TIMEOUT 60)
     add_dependencies(sanitize_tests ${name})
   endif()
 endforeach()
@@ -90,10 +107,10 @@ set(verify_drivers fig1 fig4 cost_error one_ball ${GRANULAR_SWEEP_CLAIMS} ${GRAN
 add_dependencies(all_tests ${verify_drivers})
 add_test(NAME verify_detects_a_changed_result
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(verify_detects_a_changed_result PROPERTIES LABELS "fast;script")
+set_tests_properties(verify_detects_a_changed_result PROPERTIES LABELS "fast;script" COST 150)
 add_test(NAME verify_passes_the_committed_tree
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_verify.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} clean)
-set_tests_properties(verify_passes_the_committed_tree PROPERTIES LABELS compiler)
+set_tests_properties(verify_passes_the_committed_tree PROPERTIES LABELS compiler COST 130)
 
 # make compare (experiments/compare.cpp) on a copy of the committed tree and on
 # one with a changed wavelength and verdict.
