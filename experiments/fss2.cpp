@@ -10,7 +10,11 @@
 //              highest f* with squares and the lowest with stripes; it agrees
 //              when 1/sqrt(2) lies in the bracket. The bracket decides only
 //              once it is at most kMaxBracket wide, twice the sweep's spacing
-//              of f* (as fss's); a wider one is "not yet decided".
+//              of f* (as fss's); a wider one is "not yet decided". Without
+//              both classes it is "not yet decided" until the points cover
+//              the band kBand (the issue's 0.5 to 0.9) with no gap wider than
+//              kMaxBracket, then "differs": the crossover is not there (a
+//              rule added with fss's, before any point of this sweep ran).
 // The one-ball model's f*_ss2 is in data/one_ball (make one-ball).
 //
 //   fss2 run [--jobs J] | point NAME... | list | verdict   (model/run/sweep_cli.hpp)
@@ -36,6 +40,7 @@ constexpr double kGamma = 6.0;
 constexpr double kDepth = 5.42;
 constexpr double kMinCycles = 100;   // as Figure 2's points
 constexpr double kMaxBracket = 0.2;  // in f*: twice the sweep's spacing, 0.1
+constexpr double kBand[2] = {0.5, 0.9};  // the f* the statement spans (issue: "across 0.5-0.9")
 
 int verdict(const Sweep& sweep) {
   std::vector<ClassedPoint> points;
@@ -54,7 +59,8 @@ int verdict(const Sweep& sweep) {
                                                    "and f* dimensionless, cost in core-hours"));
 
   const CrossoverBracket b = bracket_crossover(points, kDepth, "f/4");
-  const CrossoverVerdict j = judge_crossover(b, kPaperCrossover, kMaxBracket);
+  const CrossoverVerdict j =
+      judge_crossover(b, kPaperCrossover, kMaxBracket, widest_gap(points, kDepth, kBand[0], kBand[1]));
   std::printf("N = %.2f: %d squares, %d stripes at f/4: crossover %s +- %s (paper %.3f): %s\n", kDepth, b.squares,
               b.stripes, j.ours.c_str(), j.uncertainty.c_str(), kPaperCrossover, j.verdict.c_str());
   std::ostringstream v;

@@ -102,5 +102,39 @@ TEST(Crossover, AgreesOnlyWhenThePaperLiesInANarrowOrderedBracket) {
   EXPECT_EQ(v.ours, "1 points of squares and 0 of stripes");
 }
 
+TEST(Crossover, TheWidestGapOfABandCountsEveryPointOfTheDepthAndTheBandsEnds) {
+  std::vector<ClassedPoint> points;
+  for (const double f : {0.3, 0.35, 0.45}) points.push_back({2.71, f, 1.0, "flat", "unknown", "", ""});
+  points.push_back({2.71, 0.7, 1.0, "stripes", "f/2", "", ""});  // outside the band
+  points.push_back({5.42, 0.4, 1.0, "squares", "f/2", "", ""});  // another depth
+  EXPECT_DOUBLE_EQ(widest_gap(points, 2.71, 0.25, 0.5), 0.1);    // 0.35 to 0.45
+  EXPECT_DOUBLE_EQ(widest_gap(points, 2.71, 0.2, 0.5), 0.1);     // 0.2 to 0.3 ties it
+  EXPECT_NEAR(widest_gap(points, 2.71, 0.3, 0.32), 0.02, 1e-15);  // a point on the band's end
+  EXPECT_DOUBLE_EQ(widest_gap(points, 5.42, 0.25, 0.5), 0.15);   // 0.25 to 0.4, not the other depth's
+  EXPECT_DOUBLE_EQ(widest_gap(points, 1.0, 0.25, 0.5), 0.25);    // no point: the whole band
+}
+
+TEST(Crossover, AMissingClassDiffersOnlyOnceTheBandIsCovered) {
+  const double paper = 1.0 / std::sqrt(8.0);
+  CrossoverBracket neither;  // no squares and no stripes, as a layer flat across the band
+  CrossoverVerdict v = judge_crossover(neither, paper, 0.1, 0.15);
+  EXPECT_EQ(v.verdict, "not yet decided");  // a crossover could lie in the gap
+  v = judge_crossover(neither, paper, 0.1, 0.05);
+  EXPECT_EQ(v.verdict, "differs");
+  EXPECT_EQ(v.ours, "0 points of squares and 0 of stripes");
+  EXPECT_EQ(v.tolerance, "the band covered: no gap over 0.10");
+  EXPECT_TRUE(v.uncertainty.empty());
+
+  CrossoverBracket squares_only;  // squares across the band: the crossover lies above it
+  squares_only.squares = 4, squares_only.highest_squares = 0.5;
+  EXPECT_EQ(judge_crossover(squares_only, paper, 0.1, 0.1).verdict, "differs");  // a gap equal to the bound
+  EXPECT_EQ(judge_crossover(squares_only, paper, 0.1).verdict, "not yet decided");  // no band given
+
+  CrossoverBracket both;  // a found bracket is judged as before, whatever the band
+  both.squares = both.stripes = 1, both.highest_squares = 0.32, both.lowest_stripes = 0.4;
+  EXPECT_EQ(judge_crossover(both, paper, 0.1, 0.05).verdict, "agrees");
+  EXPECT_EQ(judge_crossover(both, paper, 0.1, 1.0).verdict, "agrees");
+}
+
 }  // namespace
 }  // namespace granular

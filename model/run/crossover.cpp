@@ -47,11 +47,25 @@ CrossoverBracket bracket_crossover(const std::vector<ClassedPoint>& points, doub
   return b;
 }
 
-CrossoverVerdict judge_crossover(const CrossoverBracket& b, double paper, double max_bracket) {
+double widest_gap(const std::vector<ClassedPoint>& points, double depth, double low, double high) {
+  std::vector<double> edges{low, high};
+  for (const ClassedPoint& p : points)
+    if (std::abs(p.depth - depth) <= 1e-9 && p.f_star > low && p.f_star < high) edges.push_back(p.f_star);
+  std::sort(edges.begin(), edges.end());
+  double widest = 0.0;
+  for (std::size_t k = 1; k < edges.size(); ++k) widest = std::max(widest, edges[k] - edges[k - 1]);
+  return widest;
+}
+
+CrossoverVerdict judge_crossover(const CrossoverBracket& b, double paper, double max_bracket, double band_gap) {
   CrossoverVerdict v;
   v.verdict = "not yet decided";
   if (!b.found()) {
     v.ours = std::to_string(b.squares) + " points of squares and " + std::to_string(b.stripes) + " of stripes";
+    if (band_gap <= max_bracket) {
+      v.tolerance = "the band covered: no gap over " + fixed(max_bracket, 2);
+      v.verdict = "differs";
+    }
   } else if (!b.ordered()) {
     v.ours = "squares up to f* = " + fixed(b.highest_squares, 3) + "; stripes from " + fixed(b.lowest_stripes, 3);
     v.verdict = "differs";

@@ -39,13 +39,22 @@ struct CrossoverBracket {
 [[nodiscard]] CrossoverBracket bracket_crossover(const std::vector<ClassedPoint>& points, double depth,
                                                  const std::string& period = "");
 
+// The widest stretch of [low, high] in f* that holds no point at `depth`, of
+// any class or period (the ends of the band count as edges of a stretch).
+[[nodiscard]] double widest_gap(const std::vector<ClassedPoint>& points, double depth, double low, double high);
+
 struct CrossoverVerdict {
   std::string ours, uncertainty, tolerance, verdict;
 };
 
-// Squares above stripes: "differs"; a bracket wider than max_bracket (or a
-// class missing): "not yet decided"; otherwise "agrees" when `paper` lies
-// inside the bracket, "differs" when outside.
-[[nodiscard]] CrossoverVerdict judge_crossover(const CrossoverBracket& bracket, double paper, double max_bracket);
+// Squares above stripes: "differs"; a bracket wider than max_bracket:
+// "not yet decided"; otherwise "agrees" when `paper` lies inside the bracket,
+// "differs" when outside. A class missing is "not yet decided" while the
+// band of f* the statement spans has a stretch wider than max_bracket with no
+// point (band_gap, from widest_gap): a crossover could lie there. Once the
+// band is covered, a missing class means the crossover the paper states is
+// not there (all squares, all stripes, or neither): "differs".
+[[nodiscard]] CrossoverVerdict judge_crossover(const CrossoverBracket& bracket, double paper, double max_bracket,
+                                               double band_gap = std::numeric_limits<double>::infinity());
 
 }  // namespace granular
