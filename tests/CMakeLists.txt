@@ -48,8 +48,9 @@ add_custom_target(sanitize_tests)
 # CTest starts the costliest tests first (COST), so that none of the longest
 # starts last and runs alone at the end of a parallel suite: a clean clone has
 # no timings of an earlier run to order them by. The cost is about the seconds
-# of one core its longest test takes in Release, per executable (CTest sets a
-# property on every test an executable holds).
+# of one core that an executable's longest test takes in Release: it is one
+# per executable, since gtest_discover_tests gives all of an executable's
+# tests the same properties.
 set(cost_test_settled_bed 120)
 set(cost_test_layer_record 60)
 set(cost_test_full_size_smoke 55)
