@@ -199,10 +199,13 @@ report: drivers
 	$(BIN)/report --preset paper --root $(DATA)
 
 # Figure 4 and t_d, t_g: the layer's flights in panels (a), (b) and (g). fig4
-# redraws it from the panels of DATA (seconds); fig4-run runs those panels into
-# OUT first, where they are not there yet (hours), then draws OUT's.
+# redraws it from the panels of DATA (seconds), and gives the same flights at
+# half the depth where those panels were run (DATA/shallow/fig1, from
+# fig1 run PANEL --preset shallow); fig4-run runs the paper's panels into OUT
+# first, where they are not there yet (hours), then draws OUT's.
 fig4: drivers
 	$(BIN)/fig4 --from $(DATA)/fig1 --out $(DATA)/fig4
+	@if [ -d $(DATA)/shallow/fig1 ]; then $(BIN)/fig4 --from $(DATA)/shallow/fig1 --out $(DATA)/shallow/fig4; fi
 	@mkdir -p $(call figures_of,$(DATA))
 	gnuplot -e "data='$(DATA)/fig4'; out='$(call figures_of,$(DATA))/fig4'" figures/fig4.gp
 

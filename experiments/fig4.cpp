@@ -2,10 +2,12 @@
 // the plate, and the t_d / t_g split of the same paragraph, from the traces the
 // Figure 1 panels wrote (experiments/fig1.cpp, panel_PANEL.trace.csv).
 //
-//   fig4 [--preset paper|quick] [--from DIR] [--out DIR]
+//   fig4 [--preset paper|quick|shallow] [--from DIR] [--out DIR]
 //
 // Presets: paper reads data/fig1/ and writes data/fig4/; quick reads
-// data/quick/fig1/ and writes data/quick/fig4/ (--from, --out override them).
+// data/quick/fig1/ and writes data/quick/fig4/; shallow reads the panels at
+// half the depth, data/shallow/fig1/, and writes data/shallow/fig4/ (--from,
+// --out override them).
 // Collisions and apogees by the rule of model/observe/layer_flight.hpp (defaults),
 // over the whole trace of each panel (its last 8 cycles). Outputs (docs/figures.md,
 // "Figure 4: the layer's flights, t_d and t_g"):
@@ -91,13 +93,16 @@ void write_segment(const std::string& file, const std::string& panel, const Laye
 int main(int argc, char** argv) {
   CLI::App app{"fig4: the layer bottom beside the plate (Figure 4) and t_d, t_g of Bizon et al. (1998)"};
   std::string preset = "paper", from, out;
-  app.add_option("--preset", preset, "paper (data/fig1 -> data/fig4) or quick (data/quick/fig1 -> data/quick/fig4)")
-      ->check(CLI::IsMember({"paper", "quick"}));
+  app.add_option("--preset", preset,
+                 "paper (data/fig1 -> data/fig4), quick (data/quick/fig1 -> data/quick/fig4) or shallow "
+                 "(data/shallow/fig1 -> data/shallow/fig4)")
+      ->check(CLI::IsMember({"paper", "quick", "shallow"}));
   app.add_option("--from", from, "the folder of the Figure 1 traces (overrides the preset)");
   app.add_option("--out", out, "the output folder (overrides the preset)");
   CLI11_PARSE(app, argc, argv);
-  if (from.empty()) from = preset == "paper" ? "data/fig1" : "data/quick/fig1";
-  if (out.empty()) out = preset == "paper" ? "data/fig4" : "data/quick/fig4";
+  const std::string folder = preset == "paper" ? "data" : "data/" + preset;
+  if (from.empty()) from = folder + "/fig1";
+  if (out.empty()) out = folder + "/fig4";
   try {
     std::filesystem::create_directories(out);
     std::ostringstream csv;

@@ -362,6 +362,36 @@ void one_ball(std::ostream& md, const std::string& dir) {
   md << "\n";
 }
 
+// The layer bottom's flights of the same panels at the two depths (fig4's
+// tgtd.csv of data/shallow/fig4 and data/fig4): the paper's mechanism has a
+// flat layer's t_d above its t_g, and a layer that flies as one inelastic body
+// landing every other cycle at Gamma = 6.
+void shallow_flights(std::ostream& md, const std::string& root) {
+  const std::string path = root + "/shallow/fig4/tgtd.csv", full = root + "/fig4/tgtd.csv";
+  if (!std::filesystem::exists(path) || !std::filesystem::exists(full)) return;
+  const CsvTable s = CsvTable::read(path), f = CsvTable::read(full);
+  md << "The layer bottom's flights in the same runs (`fig4 --preset shallow`, from `" << path << "`, beside `"
+     << full << "`): t_d from a landing to the apogee and t_g from the apogee to the next landing, in drive periods, "
+     << "mean ± standard deviation over the traced flights, and the drive periods between landings. The paper's "
+     << "mechanism has t_d > t_g in a flat layer and t_d = t_g in a patterned one:\n\n"
+     << "| panel | Γ | shallow: t_d/T | t_g/T | periods between landings | paper scale: t_d/T | t_g/T | periods "
+        "between landings |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  const auto flight = [](const CsvTable& t, std::size_t r) {
+    return fixed(t.number(r, "td_over_T"), 3) + " ± " + fixed(t.number(r, "td_std"), 3) + " | " +
+           fixed(t.number(r, "tg_over_T"), 3) + " ± " + fixed(t.number(r, "tg_std"), 3) + " | " +
+           fixed(t.number(r, "periods_between_collisions"), 2);
+  };
+  for (std::size_t r = 0; r < s.rows(); ++r) {
+    md << "| " << s.cell(r, "panel") << " | " << fixed(s.number(r, "gamma"), 2) << " | " << flight(s, r) << " | ";
+    std::size_t k = f.rows();
+    for (std::size_t q = 0; q < f.rows(); ++q)
+      if (f.cell(q, "panel") == s.cell(r, "panel")) k = q;
+    md << (k == f.rows() ? std::string("— | — | —") : flight(f, k)) << " |\n";
+  }
+  md << "\n";
+}
+
 // The paper's scaling tried as a cheap stand-in: Figure 1's drives at half the
 // depth in a quarter of the box (data/shallow/fig1), beside the paper-scale panels.
 void shallow(std::ostream& md, const std::string& root) {
@@ -398,6 +428,7 @@ void shallow(std::ostream& md, const std::string& root) {
        << (kept ? "yes" : "no") << " |\n";
   }
   md << "\n";
+  shallow_flights(md, root);
 }
 
 // The quick preset's Figure 1: the paper's own scenes for their first cycles
