@@ -109,7 +109,8 @@ SANITIZE_CMAKE := -DCMAKE_BUILD_TYPE=Sanitize $(CLANG) "-DCMAKE_C_FLAGS_SANITIZE
 # (1 minute) the classifier of the other pattern tests; the dense column (4
 # minutes, 13 times its Release time: millions of contacts in a chattering
 # stack) the slow pair and plate contacts of a resting stack, which the
-# layers of the determinism and restart tests make each time they land.
+# layers of the mid-cycle restart and runner-safety tests make each time
+# they land, and the plate's of the ball resting on it (HardCases).
 SANITIZE_SKIP := ^Validation\.(CollisionalPressure|ElasticHardSpheres)|^Determinism\.TwentyCyclesStraight|^ClassifyPatternAt\.DisorderedRingsPass|^HardCases\.DenseColumn
 test-sanitize: deps
 	$(call build-tests,build-asan,$(SANITIZE_CMAKE),sanitize_tests)
@@ -205,9 +206,10 @@ report: drivers
 # first, where they are not there yet (hours), then draws OUT's.
 fig4: drivers
 	$(BIN)/fig4 --from $(DATA)/fig1 --out $(DATA)/fig4
-	@if [ -d $(DATA)/shallow/fig1 ]; then $(BIN)/fig4 --from $(DATA)/shallow/fig1 --out $(DATA)/shallow/fig4; fi
 	@mkdir -p $(call figures_of,$(DATA))
 	gnuplot -e "data='$(DATA)/fig4'; out='$(call figures_of,$(DATA))/fig4'" figures/fig4.gp
+	if ls "$(DATA)"/shallow/fig1/panel_[abg].trace.csv > /dev/null 2>&1; then \
+	  $(BIN)/fig4 --from "$(DATA)/shallow/fig1" --out "$(DATA)/shallow/fig4"; fi
 
 fig4-run: drivers
 	@$(MAKE) --no-print-directory -j $(JOBS) fig1-paper-a fig1-paper-b fig1-paper-g

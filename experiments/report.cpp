@@ -377,10 +377,10 @@ void shallow_flights(std::ostream& md, const std::string& root) {
      << "| panel | Γ | shallow: t_d/T | t_g/T | periods between landings | paper scale: t_d/T | t_g/T | periods "
         "between landings |\n"
      << "|---|---|---|---|---|---|---|---|\n";
-  const auto flight = [](const CsvTable& t, std::size_t r) {
-    return fixed(t.number(r, "td_over_T"), 3) + " ± " + fixed(t.number(r, "td_std"), 3) + " | " +
-           fixed(t.number(r, "tg_over_T"), 3) + " ± " + fixed(t.number(r, "tg_std"), 3) + " | " +
-           fixed(t.number(r, "periods_between_collisions"), 2);
+  const auto flight = [](const CsvTable& t, std::size_t r) {  // a panel with no whole flight has empty cells
+    return number_or_dash(t, r, "td_over_T", 3) + " ± " + number_or_dash(t, r, "td_std", 3) + " | " +
+           number_or_dash(t, r, "tg_over_T", 3) + " ± " + number_or_dash(t, r, "tg_std", 3) + " | " +
+           number_or_dash(t, r, "periods_between_collisions", 2);
   };
   for (std::size_t r = 0; r < s.rows(); ++r) {
     md << "| " << s.cell(r, "panel") << " | " << fixed(s.number(r, "gamma"), 2) << " | " << flight(s, r) << " | ";

@@ -108,7 +108,7 @@ TEST(Crossover, TheWidestGapOfABandCountsEveryPointOfTheDepthAndTheBandsEnds) {
   points.push_back({2.71, 0.7, 1.0, "stripes", "f/2", "", ""});  // outside the band
   points.push_back({5.42, 0.4, 1.0, "squares", "f/2", "", ""});  // another depth
   EXPECT_DOUBLE_EQ(widest_gap(points, 2.71, 0.25, 0.5), 0.1);    // 0.35 to 0.45
-  EXPECT_DOUBLE_EQ(widest_gap(points, 2.71, 0.2, 0.5), 0.1);     // 0.2 to 0.3 ties it
+  EXPECT_DOUBLE_EQ(widest_gap(points, 2.71, 0.2, 0.5), 0.1);     // 0.35 to 0.45 (0.2 to 0.3 is as wide)
   EXPECT_NEAR(widest_gap(points, 2.71, 0.3, 0.32), 0.02, 1e-15);  // a point on the band's end
   EXPECT_DOUBLE_EQ(widest_gap(points, 5.42, 0.25, 0.5), 0.15);   // 0.25 to 0.4, not the other depth's
   EXPECT_DOUBLE_EQ(widest_gap(points, 1.0, 0.25, 0.5), 0.25);    // no point: the whole band
@@ -129,6 +129,17 @@ TEST(Crossover, AMissingClassDiffersOnlyOnceTheBandIsCovered) {
   squares_only.squares = 4, squares_only.highest_squares = 0.5;
   EXPECT_EQ(judge_crossover(squares_only, paper, 0.1, 0.1).verdict, "differs");  // a gap equal to the bound
   EXPECT_EQ(judge_crossover(squares_only, paper, 0.1).verdict, "not yet decided");  // no band given
+
+  // Points spaced exactly at the bound cover the band, though their computed
+  // gap (0.45 - 0.35) rounds above 0.1.
+  std::vector<ClassedPoint> flat;
+  for (const double f : {0.25, 0.35, 0.45}) flat.push_back({2.71, f, 1.0, "flat", "unknown", "", ""});
+  EXPECT_EQ(judge_crossover(bracket_crossover(flat, 2.71, "f/2"), paper, 0.1, widest_gap(flat, 2.71, 0.25, 0.5))
+                .verdict,
+            "differs");
+  CrossoverBracket at_bound;  // a bracket exactly as wide as the bound decides
+  at_bound.squares = at_bound.stripes = 1, at_bound.highest_squares = 0.3, at_bound.lowest_stripes = 0.4;
+  EXPECT_EQ(judge_crossover(at_bound, paper, 0.1).verdict, "agrees");
 
   CrossoverBracket both;  // a found bracket is judged as before, whatever the band
   both.squares = both.stripes = 1, both.highest_squares = 0.32, both.lowest_stripes = 0.4;

@@ -58,18 +58,21 @@ double widest_gap(const std::vector<ClassedPoint>& points, double depth, double 
 }
 
 CrossoverVerdict judge_crossover(const CrossoverBracket& b, double paper, double max_bracket, double band_gap) {
+  // The f* are decimals, and their differences carry a rounding of ~1e-16
+  // (0.45 - 0.35 > 0.1): a gap or bracket as wide as the bound is within it.
+  const double bound = max_bracket + 1e-9;
   CrossoverVerdict v;
   v.verdict = "not yet decided";
   if (!b.found()) {
     v.ours = std::to_string(b.squares) + " points of squares and " + std::to_string(b.stripes) + " of stripes";
-    if (band_gap <= max_bracket) {
+    if (band_gap <= bound) {
       v.tolerance = "the band covered: no gap over " + fixed(max_bracket, 2);
       v.verdict = "differs";
     }
   } else if (!b.ordered()) {
     v.ours = "squares up to f* = " + fixed(b.highest_squares, 3) + "; stripes from " + fixed(b.lowest_stripes, 3);
     v.verdict = "differs";
-  } else if (b.lowest_stripes - b.highest_squares > max_bracket) {
+  } else if (b.lowest_stripes - b.highest_squares > bound) {
     v.ours = "between " + fixed(b.highest_squares, 3) + " and " + fixed(b.lowest_stripes, 3);
     v.tolerance = "a bracket of at most " + fixed(max_bracket, 2);
   } else {
