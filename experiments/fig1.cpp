@@ -294,13 +294,12 @@ void write_verdicts(const std::string& out_dir) {
   for (std::size_t p = 0; p < paper.rows(); ++p) {
     const std::string panel = paper.cell(p, "panel");
     const std::string expected = paper.cell(p, "pattern") + " " + paper.cell(p, "period");
-    std::size_t r = ours.rows();
-    for (std::size_t k = 0; k < ours.rows(); ++k)
-      if (ours.cell(k, "panel") == panel) r = k;
-    if (r == ours.rows()) {
+    const std::optional<std::size_t> row = ours.find("panel", panel);
+    if (!row) {
       v << panel << ',' << expected << ",,,not run\n";
       continue;
     }
+    const std::size_t r = *row;
     const bool flat = paper.cell(p, "pattern") == "flat";
     const bool class_ok = ours.cell(r, "pattern") == paper.cell(p, "pattern");
     const bool period_ok = flat || ours.cell(r, "period") == paper.cell(p, "period");

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -82,17 +83,15 @@ void figure1(std::ostream& out, const std::string& root) {
     const std::string panel = paper.cell(p, "panel");
     rows << tex(panel) << " & " << tex(paper.cell(p, "gamma")) << " & " << tex(paper.cell(p, "f_star")) << " & "
          << tex(paper.cell(p, "pattern")) << ", " << tex(paper.cell(p, "period")) << " & ";
-    std::size_t r = ours.rows();
-    for (std::size_t k = 0; have && k < ours.rows(); ++k)
-      if (ours.cell(k, "panel") == panel) r = k;
-    if (r == ours.rows()) {
+    const std::optional<std::size_t> row = have ? ours.find("panel", panel) : std::nullopt;
+    if (!row) {
       rows << "\\multicolumn{5}{l}{not run} \\\\\n";
       continue;
     }
+    const std::size_t r = *row;
     const bool settled = ours.cell(r, "settled") == "yes";
-    std::string verdict;
-    for (std::size_t k = 0; k < verdicts.rows(); ++k)
-      if (verdicts.cell(k, "panel") == panel) verdict = verdicts.cell(k, "verdict");
+    const std::optional<std::size_t> judged_row = verdicts.find("panel", panel);
+    const std::string verdict = judged_row ? verdicts.cell(*judged_row, "verdict") : "";
     const bool ok = verdict == "reproduced";
     judged += settled;
     reproduced += ok;

@@ -105,8 +105,6 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
   }
   const CsvTable ours = CsvTable::read(summary);
   const CsvTable paper = CsvTable::read("paper/fig1_expected.csv");
-  std::map<std::string, std::size_t> row_of;
-  for (std::size_t r = 0; r < ours.rows(); ++r) row_of[ours.cell(r, "panel")] = r;
   md << "From `" << summary << "` (`experiments/fig1`); the paper's states from `paper/fig1_expected.csv`. "
      << "A panel is *reproduced* when it has settled (docs/figures.md, \"When a scene has settled\") in the paper's "
      << "class and, for a pattern, with the paper's period of the waves (the correlations of same-phase fields); "
@@ -121,12 +119,13 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
   for (std::size_t p = 0; p < paper.rows(); ++p) {
     const std::string panel = paper.cell(p, "panel");
     const std::string expected = paper.cell(p, "pattern") + ", " + paper.cell(p, "period");
-    if (!row_of.count(panel)) {
+    const std::optional<std::size_t> row = ours.find("panel", panel);
+    if (!row) {
       md << "| " << panel << " | " << paper.cell(p, "gamma") << " | " << paper.cell(p, "f_star") << " | " << expected
          << " | not run | | | | | | | | | |\n";
       continue;
     }
-    const std::size_t r = row_of[panel];
+    const std::size_t r = *row;
     const std::string pattern = ours.cell(r, "pattern"), period = ours.cell(r, "period");
     const std::string given = verdict_of[panel];
     const bool settled = ours.cell(r, "settled") == "yes";
@@ -384,10 +383,8 @@ void shallow_flights(std::ostream& md, const std::string& root) {
   };
   for (std::size_t r = 0; r < s.rows(); ++r) {
     md << "| " << s.cell(r, "panel") << " | " << fixed(s.number(r, "gamma"), 2) << " | " << flight(s, r) << " | ";
-    std::size_t k = f.rows();
-    for (std::size_t q = 0; q < f.rows(); ++q)
-      if (f.cell(q, "panel") == s.cell(r, "panel")) k = q;
-    md << (k == f.rows() ? std::string("— | — | —") : flight(f, k)) << " |\n";
+    const std::optional<std::size_t> k = f.find("panel", s.cell(r, "panel"));
+    md << (k ? flight(f, *k) : std::string("— | — | —")) << " |\n";
   }
   md << "\n";
 }
@@ -411,16 +408,15 @@ void shallow(std::ostream& md, const std::string& root) {
      << "| panel | shallow: class | λ* | cycles | s/cycle | paper scale: class | λ* | s/cycle | class kept |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t r = 0; r < s.rows(); ++r) {
-    std::size_t k = f.rows();
-    for (std::size_t q = 0; q < f.rows(); ++q)
-      if (f.cell(q, "panel") == s.cell(r, "panel")) k = q;
+    const std::optional<std::size_t> row = f.find("panel", s.cell(r, "panel"));
     const std::string cls = s.cell(r, "pattern") + (s.cell(r, "settled") == "yes" ? "" : " (not settled)");
     md << "| " << s.cell(r, "panel") << " | " << cls << " | " << number_or_dash(s, r, "lambda_star", 2) << " | "
        << s.cell(r, "cycles") << " | " << number_or_dash(s, r, "wall_s_per_cycle", 2) << " | ";
-    if (k == f.rows()) {
+    if (!row) {
       md << "— | — | — | — |\n";
       continue;
     }
+    const std::size_t k = *row;
     const bool kept = s.cell(r, "settled") == "yes" && f.cell(k, "settled") == "yes" &&
                       s.cell(r, "pattern") == f.cell(k, "pattern");
     md << f.cell(k, "pattern") << (f.cell(k, "settled") == "yes" ? "" : " (not settled)") << " | "
@@ -448,11 +444,6 @@ void quick_figure1(std::ostream& md, const std::string& root, const std::string&
     return;
   }
   const CsvTable q = CsvTable::read(quick), f = CsvTable::read(full), paper = CsvTable::read("paper/fig1_expected.csv");
-  const auto row_of = [](const CsvTable& t, const std::string& panel) {
-    for (std::size_t r = 0; r < t.rows(); ++r)
-      if (t.cell(r, "panel") == panel) return r;
-    return t.rows();
-  };
   std::map<std::string, std::string> class_cost;  // panel -> "K cycles, H core-hours" (window 20)
   if (std::filesystem::exists(converged)) {
     const CsvTable c = CsvTable::read(converged);
@@ -473,18 +464,18 @@ void quick_figure1(std::ostream& md, const std::string& root, const std::string&
   int agree = 0, judged = 0;
   for (std::size_t r = 0; r < q.rows(); ++r) {
     const std::string panel = q.cell(r, "panel");
-    const std::size_t k = row_of(f, panel), p = row_of(paper, panel);
-    const std::string expected = p < paper.rows() ? paper.cell(p, "pattern") + ", " + paper.cell(p, "period") : "—";
+    const std::optional<std::size_t> k = f.find("panel", panel), p = paper.find("panel", panel);
+    const std::string expected = p ? paper.cell(*p, "pattern") + ", " + paper.cell(*p, "period") : "—";
     md << "| " << panel << " | " << q.cell(r, "gamma") << " | " << q.cell(r, "f_star") << " | " << expected << " | ";
-    if (k == f.rows()) md << "— | ";
+    if (!k) md << "— | ";
     else
-      md << f.cell(k, "pattern") << ", " << f.cell(k, "period") << ", " << number_or_dash(f, k, "lambda_star", 2)
-         << (f.cell(k, "settled") == "yes" ? "" : " (not settled)") << " | ";
+      md << f.cell(*k, "pattern") << ", " << f.cell(*k, "period") << ", " << number_or_dash(f, *k, "lambda_star", 2)
+         << (f.cell(*k, "settled") == "yes" ? "" : " (not settled)") << " | ";
     md << q.cell(r, "pattern") << ", " << q.cell(r, "period") << ", " << number_or_dash(q, r, "lambda_star", 2) << " | ";
-    if (k == f.rows() || q.cell(r, "lambda_star").empty() || f.cell(k, "lambda_star").empty()) {
+    if (!k || q.cell(r, "lambda_star").empty() || f.cell(*k, "lambda_star").empty()) {
       md << "— | — | ";
     } else {
-      const double difference = q.number(r, "lambda_star") / f.number(k, "lambda_star") - 1.0;
+      const double difference = q.number(r, "lambda_star") / f.number(*k, "lambda_star") - 1.0;
       const bool ok = std::abs(difference) <= kQuickLambdaTolerance;
       ++judged;
       agree += ok;

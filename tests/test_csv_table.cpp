@@ -3,6 +3,7 @@
 
 #include <fstream>
 #include <functional>
+#include <optional>
 
 #include "model/io/csv_table.hpp"
 #include "support.hpp"
@@ -27,6 +28,17 @@ TEST(CsvTable, ReadsCommentsHeaderAndQuotedCells) {
   EXPECT_EQ(t.numbers("x"), (std::vector<double>{1.5, -2e-3}));
   EXPECT_TRUE(t.has("panel"));
   EXPECT_FALSE(t.has("y"));
+}
+
+TEST(CsvTable, FindsTheFirstRowWithAValue) {
+  testing::TempFolder tmp;
+  const CsvTable t = CsvTable::read(write(tmp, "panel,x\na,1\nb,2\nb,3\n"));
+  EXPECT_EQ(t.find("panel", "a"), std::optional<std::size_t>(0));
+  EXPECT_EQ(t.find("panel", "b"), std::optional<std::size_t>(1));
+  EXPECT_EQ(t.find("x", "3"), std::optional<std::size_t>(2));
+  EXPECT_EQ(t.find("panel", "c"), std::nullopt);
+  EXPECT_EQ(t.find("panel", ""), std::nullopt);
+  EXPECT_THROW((void)t.find("pane", "a"), std::runtime_error);
 }
 
 TEST(CsvTable, ErrorsNameTheFileAndTheLine) {

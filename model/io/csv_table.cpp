@@ -87,6 +87,13 @@ std::vector<double> CsvTable::numbers(const std::string& column) const {
   return out;
 }
 
+std::optional<std::size_t> CsvTable::find(const std::string& column, const std::string& value) const {
+  const std::size_t c = index(column);
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    if (rows_[r][c] == value) return r;
+  return std::nullopt;
+}
+
 std::string number_or_empty(double value) {
   std::ostringstream o;
   o.precision(6);

@@ -4,6 +4,7 @@
 // first other line is the header, and every further line a row with as many
 // cells. A cell may be double-quoted to hold commas (no escaped quotes inside).
 #include <concepts>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,9 @@ class CsvTable {
   [[nodiscard]] double number(std::size_t row, const std::string& column) const;
   // The values of one column.
   [[nodiscard]] std::vector<double> numbers(const std::string& column) const;
+  // The first row whose cell in the column is the value (a panel by its
+  // letter, say), or none; throws std::runtime_error if there is no such column.
+  [[nodiscard]] std::optional<std::size_t> find(const std::string& column, const std::string& value) const;
 
  private:
   std::string path_;
