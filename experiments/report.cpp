@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -237,18 +238,27 @@ void embedded(std::ostream& md, const std::string& title, const std::string& pat
 }
 
 // What a sweep file runs, read from it (never typed): each varied key with its
-// values in order, ramps as their sequence of steps, and the base scene's
-// drive, depth and box where they are not varied.
+// values (numbers in increasing order, so that a block of points added later
+// lands among the others), ramps as their sequence of steps, and the base
+// scene's drive, depth and box where they are not varied.
 std::string sweep_points(const std::string& sweep_file) {
   const Sweep s = load_sweep(sweep_file, "paper");
   std::vector<std::string> keys;  // in order of first appearance
-  std::map<std::string, std::vector<std::string>> values;  // distinct, in order
+  std::map<std::string, std::vector<std::string>> values;  // distinct
   for (const SweepPoint& pt : s.points)
     for (const auto& [key, value] : pt.values) {
       if (!values.count(key)) keys.push_back(key);
       auto& v = values[key];
       if (std::find(v.begin(), v.end(), value) == v.end()) v.push_back(value);
     }
+  const auto number_of = [](const std::string& text) {  // NaN for a string or a boolean
+    char* end = nullptr;
+    const double x = std::strtod(text.c_str(), &end);
+    return !text.empty() && *end == '\0' ? x : NAN;
+  };
+  for (auto& [key, v] : values)
+    if (std::none_of(v.begin(), v.end(), [&](const std::string& x) { return std::isnan(number_of(x)); }))
+      std::sort(v.begin(), v.end(), [&](const std::string& a, const std::string& b) { return number_of(a) < number_of(b); });
   std::ostringstream text;
   text << "Its points (`" << sweep_file << "`, " << s.points.size() << " in all): ";
   for (const std::string& key : keys) {
