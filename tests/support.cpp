@@ -16,6 +16,7 @@
 
 #include "model/engine/initial_condition.hpp"
 #include "model/engine/random.hpp"
+#include "model/io/hdf5_file.hpp"
 
 extern char** environ;  // the process environment, handed to the children spawned
 
@@ -112,6 +113,25 @@ double brute_force_deepest_overlap(const Simulation& sim, double t) {
       deepest = std::max(deepest, ps[i].radius + ps[j].radius - d.norm());
     }
   return deepest;
+}
+
+void expect_same_checkpoint(const std::string& a, const std::string& b) {
+  const H5File fa = H5File::open_read(a), fb = H5File::open_read(b);
+  for (const char* name : {"/particles/position", "/particles/velocity", "/particles/spin", "/particles/time",
+                           "/particles/radius", "/particles/inv_mass", "/particles/inv_inertia",
+                           "/particles/last_contact", "/events/time"}) {
+    const auto va = fa.read_dataset<double>(name).values, vb = fb.read_dataset<double>(name).values;
+    ASSERT_EQ(va.size(), vb.size()) << name;
+    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)), 0) << name << " differs";
+  }
+  for (const char* name : {"/particles/contacts", "/events/partner_contacts"})
+    EXPECT_EQ(fa.read_dataset<std::uint64_t>(name).values, fb.read_dataset<std::uint64_t>(name).values) << name;
+  for (const char* name : {"/particles/cell", "/particles/id", "/events/partner"})
+    EXPECT_EQ(fa.read_dataset<std::int32_t>(name).values, fb.read_dataset<std::int32_t>(name).values) << name;
+  const double ta = fa.read_attribute<double>("/", "time"), tb = fb.read_attribute<double>("/", "time");
+  EXPECT_EQ(std::memcmp(&ta, &tb, sizeof ta), 0);
+  EXPECT_EQ(fa.read_attribute<std::uint64_t>("/", "count_pair"), fb.read_attribute<std::uint64_t>("/", "count_pair"));
+  EXPECT_EQ(fa.read_attribute<std::int64_t>("/", "next_sample"), fb.read_attribute<std::int64_t>("/", "next_sample"));
 }
 
 bool run_within_budget(Simulation& sim, double t_end, std::uint64_t budget) {

@@ -66,6 +66,11 @@ double brute_force_deepest_overlap(const Simulation& sim, double t);
 // The overlap the hard cases allow (DESIGN.md section 6, "Robustness"), in D.
 inline constexpr double overlap_limit = 1e-9;
 
+// Two checkpoints bit for bit: every sphere and event dataset, the clock, the
+// pair count and the next sample. Exact restarts promise all of it, so a test
+// of one compares everything rather than the fields it thinks of.
+void expect_same_checkpoint(const std::string& a, const std::string& b);
+
 // Runs to t_end unless the event budget runs out first (a stall); returns
 // whether t_end was reached.
 bool run_within_budget(Simulation& sim, double t_end, std::uint64_t budget);

@@ -43,21 +43,6 @@ bool same_bits(const Particles& a, const Particles& b) {
   return true;
 }
 
-// The particle datasets of two checkpoints, compared bit for bit.
-void expect_same_checkpoint_state(const std::string& a, const std::string& b) {
-  const H5File fa = H5File::open_read(a), fb = H5File::open_read(b);
-  for (const char* name : {"/particles/position", "/particles/velocity", "/particles/spin", "/particles/time",
-                           "/events/time"}) {
-    const auto va = fa.read_dataset<double>(name).values, vb = fb.read_dataset<double>(name).values;
-    ASSERT_EQ(va.size(), vb.size()) << name;
-    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)), 0) << name << " differs";
-  }
-  EXPECT_EQ(fa.read_dataset<std::uint64_t>("/particles/contacts").values,
-            fb.read_dataset<std::uint64_t>("/particles/contacts").values);
-  EXPECT_EQ(fa.read_attribute<std::uint64_t>("/", "count_pair"), fb.read_attribute<std::uint64_t>("/", "count_pair"));
-  EXPECT_EQ(fa.read_attribute<double>("/", "time"), fb.read_attribute<double>("/", "time"));
-}
-
 TEST(Determinism, SameSceneAndSeedGiveTheSameBits) {
   const Scene s = determinism_scene(3);
   Simulation one(s, make_initial_layer(s)), two(s, make_initial_layer(s));
@@ -113,7 +98,7 @@ void expect_stop_and_resume_equal_straight(const Scene& scene, std::int64_t stop
   ASSERT_EQ(rest.status, RunStatus::finished);
   EXPECT_EQ(static_cast<std::int64_t>(rest.record.cycles.size()), scene.cycles);
   EXPECT_EQ(rest.counts.all(), straight.counts.all());
-  expect_same_checkpoint_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+  testing::expect_same_checkpoint(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
   // Each cycle's deepest overlap, the interrupted cycle's included; together, the whole run's.
   ASSERT_EQ(rest.record.cycles.size(), straight.record.cycles.size());
   double deepest = 0.0;

@@ -9,13 +9,11 @@
 #include <signal.h>
 
 #include <chrono>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <thread>
 
-#include "model/io/hdf5_file.hpp"
 #include "model/run/run.hpp"
 #include "support.hpp"
 
@@ -39,26 +37,6 @@ std::vector<std::string> run_args(const std::string& scene, const std::string& f
   std::vector<std::string> args = {GRANULAR_EXECUTABLE, "run", scene, "--out", folder, "--quiet"};
   if (resume) args.push_back("--resume");
   return args;
-}
-
-// Every particle and event dataset of two checkpoints, bit for bit, and their time.
-void expect_same_particles(const std::string& a, const std::string& b) {
-  const H5File fa = H5File::open_read(a), fb = H5File::open_read(b);
-  for (const char* name : {"/particles/position", "/particles/velocity", "/particles/spin", "/particles/time",
-                           "/particles/radius", "/particles/inv_mass", "/particles/inv_inertia",
-                           "/particles/last_contact", "/events/time"}) {
-    const auto va = fa.read_dataset<double>(name).values, vb = fb.read_dataset<double>(name).values;
-    ASSERT_EQ(va.size(), vb.size()) << name;
-    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)), 0) << name << " differs";
-  }
-  for (const char* name : {"/particles/contacts", "/events/partner_contacts"})
-    EXPECT_EQ(fa.read_dataset<std::uint64_t>(name).values, fb.read_dataset<std::uint64_t>(name).values) << name;
-  for (const char* name : {"/particles/cell", "/particles/id", "/events/partner"})
-    EXPECT_EQ(fa.read_dataset<std::int32_t>(name).values, fb.read_dataset<std::int32_t>(name).values) << name;
-  const double ta = fa.read_attribute<double>("/", "time"), tb = fb.read_attribute<double>("/", "time");
-  EXPECT_EQ(std::memcmp(&ta, &tb, sizeof ta), 0);
-  EXPECT_EQ(fa.read_attribute<std::uint64_t>("/", "count_pair"), fb.read_attribute<std::uint64_t>("/", "count_pair"));
-  EXPECT_EQ(fa.read_attribute<std::int64_t>("/", "next_sample"), fb.read_attribute<std::int64_t>("/", "next_sample"));
 }
 
 // The uninterrupted run's wall time (s), its checkpoint in folder.
@@ -95,7 +73,7 @@ TEST(KillResume, ARunKilledThreeTimesAtRandomMomentsAndResumedEndsInTheUninterru
   EXPECT_GT(killed, 0) << "no session was killed: the run is faster than the moments drawn";
   ASSERT_EQ(testing::run_process(run_args(scene, folder, true), tmp.path() / "out.txt", tmp.path() / "err.txt"), 0)
       << testing::read_text(tmp.path() / "err.txt");
-  expect_same_particles(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+  testing::expect_same_checkpoint(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
 }
 
 // The clean stop: status 130 for SIGTERM and for SIGINT alike, a checkpoint
@@ -119,7 +97,7 @@ TEST(KillResume, SigtermAndSigintExit130WithACheckpointFromWhichTheRunResumesExa
   EXPECT_GT(stopped, 0) << "no session was stopped: the run is faster than the moments chosen";
   ASSERT_EQ(testing::run_process(run_args(scene, folder, true), tmp.path() / "out.txt", tmp.path() / "err.txt"), 0)
       << testing::read_text(tmp.path() / "err.txt");
-  expect_same_particles(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+  testing::expect_same_checkpoint(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
 }
 
 }  // namespace

@@ -38,23 +38,6 @@ std::string message_of(const std::function<void()>& f) {
   return "";
 }
 
-// Every sphere's position, velocity, spin and time stamp, and its contact
-// count, in two checkpoints, bit for bit.
-void expect_same_state(const std::string& a, const std::string& b) {
-  const H5File fa = H5File::open_read(a), fb = H5File::open_read(b);
-  for (const char* name : {"/particles/position", "/particles/velocity", "/particles/spin", "/particles/time",
-                           "/events/time"}) {
-    const auto va = fa.read_dataset<double>(name).values, vb = fb.read_dataset<double>(name).values;
-    ASSERT_EQ(va.size(), vb.size()) << name;
-    EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)), 0) << name << " differs";
-  }
-  EXPECT_EQ(fa.read_dataset<std::uint64_t>("/particles/contacts").values,
-            fb.read_dataset<std::uint64_t>("/particles/contacts").values);
-  EXPECT_EQ(fa.read_dataset<std::int32_t>("/particles/id").values, fb.read_dataset<std::int32_t>("/particles/id").values);
-  const double ta = fa.read_attribute<double>("/", "time"), tb = fb.read_attribute<double>("/", "time");
-  EXPECT_EQ(std::memcmp(&ta, &tb, sizeof ta), 0);
-}
-
 // Regression: `granular run SCENE` into a folder holding a checkpoint replaced it without a word.
 TEST(RunnerSafety, AFolderHoldingARunIsRefusedUnlessToldToResumeOrOverwrite) {
   TempFolder tmp;
@@ -82,7 +65,7 @@ TEST(RunnerSafety, AFolderHoldingARunIsRefusedUnlessToldToResumeOrOverwrite) {
   EXPECT_EQ(over.resumed_at, 0);
   const RunResult fresh = run_scene(other, {.folder = tmp.str("fresh"), .progress = false});
   EXPECT_EQ(over.counts.all(), fresh.counts.all());
-  expect_same_state(checkpoint_path(folder), checkpoint_path(tmp.str("fresh")));
+  testing::expect_same_checkpoint(checkpoint_path(folder), checkpoint_path(tmp.str("fresh")));
 
   // Resume continues it, and says where from.
   Scene longer = other;
@@ -188,7 +171,7 @@ TEST(RunnerSafety, AStopBetweenSamplesCheckpointsThereAndTheResumedRunEndsInTheS
   EXPECT_EQ(rest.resumed_at, next);
   EXPECT_EQ(rest.counts.all(), straight.counts.all());
   EXPECT_EQ(rest.record.cycles.size(), straight.record.cycles.size());
-  expect_same_state(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
+  testing::expect_same_checkpoint(checkpoint_path(tmp.str("straight")), checkpoint_path(folder));
 }
 
 // run.checkpoint_minutes: a checkpoint at the first sample that long after the

@@ -153,6 +153,15 @@ std::vector<hsize_t> chunk_extents(const std::vector<hsize_t>& extents, std::siz
     return chunk;
 }
 
+// A file access list with a strong close degree: close() then really closes
+// the file even if some object handle leaked, so a caller may fsync and rename
+// it right after.
+PropertyListHandle closing_strongly(const Where& where) {
+    PropertyListHandle file_access(checked(H5Pcreate(H5P_FILE_ACCESS), where, "cannot create file access list"));
+    checked(H5Pset_fclose_degree(file_access.get(), H5F_CLOSE_STRONG), where, "cannot set close degree");
+    return file_access;
+}
+
 PropertyListHandle creating_missing_parents(const Where& where) {
     PropertyListHandle link_creation(checked(H5Pcreate(H5P_LINK_CREATE), where, "cannot create link property list"));
     checked(H5Pset_create_intermediate_group(link_creation.get(), 1), where,
@@ -207,10 +216,7 @@ H5File H5File::create(const std::string& path) {
     silence_hdf5_error_printing();
     const std::string root = "/";
     const Where where{path, root};
-    PropertyListHandle file_access(checked(H5Pcreate(H5P_FILE_ACCESS), where, "cannot create file access list"));
-    // A strong close degree makes close() really close the file even if some
-    // object handle leaked, so a caller may fsync and rename it right after.
-    checked(H5Pset_fclose_degree(file_access.get(), H5F_CLOSE_STRONG), where, "cannot set close degree");
+    const PropertyListHandle file_access = closing_strongly(where);
     const hid_t id =
         checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, file_access.get()), where, "cannot create file");
     return H5File(path, id);
@@ -220,8 +226,7 @@ H5File H5File::open_read(const std::string& path) {
     silence_hdf5_error_printing();
     const std::string root = "/";
     const Where where{path, root};
-    PropertyListHandle file_access(checked(H5Pcreate(H5P_FILE_ACCESS), where, "cannot create file access list"));
-    checked(H5Pset_fclose_degree(file_access.get(), H5F_CLOSE_STRONG), where, "cannot set close degree");
+    const PropertyListHandle file_access = closing_strongly(where);
     const hid_t id =
         checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, file_access.get()), where, "cannot open file for reading");
     return H5File(path, id);
