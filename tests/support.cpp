@@ -128,6 +128,7 @@ void expect_same_checkpoint(const std::string& a, const std::string& b) {
     EXPECT_EQ(fa.read_dataset<std::uint64_t>(name).values, fb.read_dataset<std::uint64_t>(name).values) << name;
   for (const char* name : {"/particles/cell", "/particles/id", "/events/partner"})
     EXPECT_EQ(fa.read_dataset<std::int32_t>(name).values, fb.read_dataset<std::int32_t>(name).values) << name;
+  EXPECT_EQ(fa.read_dataset<std::uint8_t>("/events/kind").values, fb.read_dataset<std::uint8_t>("/events/kind").values);
   const double ta = fa.read_attribute<double>("/", "time"), tb = fb.read_attribute<double>("/", "time");
   EXPECT_EQ(std::memcmp(&ta, &tb, sizeof ta), 0);
   EXPECT_EQ(fa.read_attribute<std::uint64_t>("/", "count_pair"), fb.read_attribute<std::uint64_t>("/", "count_pair"));
