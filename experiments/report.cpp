@@ -319,11 +319,13 @@ void verdicts(std::ostream& md, const std::string& title, const std::string& dir
   const CsvTable t = CsvTable::read(path);
   const std::string summary = dir + "/summary.csv";
   const std::size_t rows = std::filesystem::exists(summary) ? CsvTable::read(summary).rows() : 0;
+  const std::string recorded =
+      std::to_string(rows) + (rows == 1 ? " recorded point in `" : " recorded points in `") + summary + "`";
   if (t.rows() == 0) {
-    md << "`" << path << "` judges no statement yet (" << rows << " recorded points in `" << summary << "`).\n\n";
+    md << "`" << path << "` judges no statement yet (" << recorded << ").\n\n";
     return;
   }
-  md << "From `" << path << "` (" << rows << " recorded points in `" << summary << "`):\n\n"
+  md << "From `" << path << "` (" << recorded << "):\n\n"
      << "| statement | paper | ours | uncertainty | tolerance | verdict | cost (core-hours) |\n"
      << "|---|---|---|---|---|---|---|\n";
   for (std::size_t r = 0; r < t.rows(); ++r)
