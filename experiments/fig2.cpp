@@ -9,8 +9,11 @@
 //             both depths has its break within kKinkWindow of 0.5 and slopes that
 //             differ by more than kSlopeSigmas standard errors.
 // Points with lambda > L/2 are flagged and left out of both (the paper: the
-// wavelength differs with the box only there); flat points are left out and
-// counted. The wavelength settles long before the class does: in the
+// wavelength differs with the box only there); so are points whose box holds
+// fewer than kMinWavelengthsPerBox wavelengths (box-bound: drawn, open, but not
+// judged), because our own boxes move lambda well before L/2 (data/box_size:
+// at 2.3 to 2.6 wavelengths per box, lambda is 19 to 46 % off its L = 100 D
+// value). Flat points are left out and counted. The wavelength settles long before the class does: in the
 // paper-scale Figure 1 panels lambda* is within 5 % of its settled value from
 // cycle 40 to 70 while the class takes 270 to 640 cycles (data/cost_error/
 // converged.csv, `make cost-error`). So a point counts once it is recorded
@@ -26,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -44,10 +48,12 @@ constexpr double kPaperKink = 0.5;
 constexpr double kKinkWindow = 0.1;   // "near f* ~ 0.5": the break within [0.4, 0.6]
 constexpr double kSlopeSigmas = 2.0;  // the slopes differ by more than this many standard errors
 constexpr double kMinCycles = 100;    // twice the cycles lambda* needed in data/cost_error/converged.csv
+constexpr double kMinWavelengthsPerBox = 3.0;  // fewer: box-bound (above), drawn but left out of both statements
 
 struct CurvePoint {
   double f_star = 0.0, lambda_star = 0.0, sigma = 0.0;
   int seeds = 0;
+  bool box_bound = false;  // a seed's box holds fewer than kMinWavelengthsPerBox wavelengths
 };
 
 int verdict(const Sweep& sweep) {
@@ -55,10 +61,11 @@ int verdict(const Sweep& sweep) {
   // Per depth and f*: the settled patterned points' lambda* over seeds.
   struct Acc {
     std::vector<double> values, window_spreads;
+    bool box_bound = false;
   };
   std::map<double, std::map<double, Acc>> by_depth;
   std::map<double, std::pair<int, int>> flat_of;  // per depth: flat points, recorded points
-  int not_settled = 0, unpatterned = 0, too_long = 0, disordered = 0;
+  int not_settled = 0, unpatterned = 0, too_long = 0, box_bound = 0, disordered = 0;
   double core_hours = 0.0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
     core_hours += t.number(r, "core_hours");
@@ -81,6 +88,10 @@ int verdict(const Sweep& sweep) {
       continue;
     }
     Acc& a = by_depth[std::round(t.number(r, "depth") * 100.0) / 100.0][t.number(r, "f_star")];
+    if (t.number(r, "lambda_over_box") * kMinWavelengthsPerBox > 1.0) {
+      ++box_bound;
+      a.box_bound = true;
+    }
     a.values.push_back(t.number(r, "lambda_star"));
     a.window_spreads.push_back(t.number(r, "lambda_star_spread"));
   }
@@ -99,7 +110,7 @@ int verdict(const Sweep& sweep) {
     std::sort(seed_spreads.begin(), seed_spreads.end());
     const double typical_seed = seed_spreads.empty() ? 0.0 : seed_spreads[seed_spreads.size() / 2];
     for (const auto& [f, a] : points) {
-      CurvePoint c{f, 0.0, 0.0, static_cast<int>(a.values.size())};
+      CurvePoint c{f, 0.0, 0.0, static_cast<int>(a.values.size()), a.box_bound};
       double window = 0.0, v = 0.0;
       for (double x : a.values) c.lambda_star += x / static_cast<double>(a.values.size());
       for (double s : a.window_spreads) window += s * s / static_cast<double>(a.window_spreads.size());
@@ -111,16 +122,20 @@ int verdict(const Sweep& sweep) {
   }
   std::ostringstream curve;
   curve << "# Figure 2: lambda* = lambda/H (dimensionless) against f* at Gamma = 3, recorded points that are not "
-           "flat, with lambda <= L/2; sigma combines the window's spread and the seeds'\n"
-        << "depth,f_star,lambda_star,sigma,seeds\n";
+           "flat, with lambda <= L/2; sigma combines the window's spread and the seeds'; box_bound 1 where a box "
+           "holds fewer than " << kMinWavelengthsPerBox << " wavelengths (not judged)\n"
+        << "depth,f_star,lambda_star,sigma,seeds,box_bound\n";
   for (const auto& [depth, points] : curves)
     for (const CurvePoint& c : points)
-      curve << depth << ',' << c.f_star << ',' << c.lambda_star << ',' << c.sigma << ',' << c.seeds << '\n';
+      curve << depth << ',' << c.f_star << ',' << c.lambda_star << ',' << c.sigma << ',' << c.seeds << ','
+            << (c.box_bound ? 1 : 0) << '\n';
   write_text_atomically(sweep.out_dir + "/curve.csv", curve.str());
 
   std::printf("Figure 2 (%s): %zu rows; left out: %d not recorded or under %.0f cycles, %d flat, %d with lambda > "
-              "L/2; %d of those used are disordered; %.2f core-hours in all\n",
-              sweep.preset.c_str(), t.rows(), not_settled, kMinCycles, unpatterned, too_long, disordered, core_hours);
+              "L/2, %d box-bound (fewer than %.0f wavelengths in the box; drawn, not judged); %d of those drawn are "
+              "disordered; %.2f core-hours in all\n",
+              sweep.preset.c_str(), t.rows(), not_settled, kMinCycles, unpatterned, too_long, box_bound,
+              kMinWavelengthsPerBox, disordered, core_hours);
   std::ostringstream verdicts;
   verdicts << "# the statements of Figure 2 and their verdicts (experiments/fig2.cpp); cost in core-hours\n"
            << "statement,paper,ours,uncertainty,tolerance,verdict,points,cost_core_hours\n";
@@ -137,7 +152,7 @@ int verdict(const Sweep& sweep) {
   // Collapse: the f* run at both depths.
   std::string collapse = "not yet decided";
   double rms = NAN;
-  int shared = 0;
+  int shared = 0, shared_box_bound = 0;
   if (curves.size() == 2) {
     const auto& lo = curves.begin()->second;
     const auto& hi = std::next(curves.begin())->second;
@@ -145,6 +160,12 @@ int verdict(const Sweep& sweep) {
     for (const CurvePoint& a : lo)
       for (const CurvePoint& b : hi)
         if (std::abs(a.f_star - b.f_star) < 1e-9) {
+          if (a.box_bound || b.box_bound) {
+            std::printf("  f* = %.3f: lambda* %.3f (N = %.2f) and %.3f (N = %.2f): box-bound, not judged\n", a.f_star,
+                        a.lambda_star, curves.begin()->first, b.lambda_star, std::next(curves.begin())->first);
+            ++shared_box_bound;
+            continue;
+          }
           const double rel = (a.lambda_star - b.lambda_star) / (0.5 * (a.lambda_star + b.lambda_star));
           sum += rel * rel;
           ++shared;
@@ -159,12 +180,18 @@ int verdict(const Sweep& sweep) {
   }
   std::printf("collapse: relative RMS difference of lambda* between the depths %.3f over %d f* (tolerance %.2f): %s\n",
               rms, shared, kCollapseTolerance, collapse.c_str());
-  verdicts << "lambda* collapses over depth,collapse," << number_or_empty(rms) << ",," << kCollapseTolerance << ','
+  // Undecided, "ours" says why: how many f* were run at both depths, and how many of them were box-bound.
+  const std::string collapse_ours =
+      std::isnan(rms) ? std::to_string(shared) + " of " + std::to_string(shared + shared_box_bound) +
+                            " f* at both depths judged (the rest box-bound); 3 needed"
+                      : number_or_empty(rms);
+  verdicts << "lambda* collapses over depth,collapse," << collapse_ours << ",," << kCollapseTolerance << ','
            << collapse << ',' << shared << ',' << core_hours << '\n';
 
   // Kink: both depths together.
   std::vector<CurvePoint> all;
-  for (const auto& [_, points] : curves) all.insert(all.end(), points.begin(), points.end());
+  for (const auto& [_, points] : curves)
+    std::copy_if(points.begin(), points.end(), std::back_inserter(all), [](const CurvePoint& c) { return !c.box_bound; });
   std::sort(all.begin(), all.end(), [](const CurvePoint& a, const CurvePoint& b) { return a.f_star < b.f_star; });
   // Equal f* at the two depths: nudge the second by a hair so x stays increasing
   // (the fit weighs each point; the order of equal x does not matter).

@@ -5,7 +5,8 @@
 #   gnuplot -e "data='data/fig2'; out='figures/fig2'" figures/fig2.gp
 #
 # Reads data/curve.csv (written by `fig2 verdict`: depth, f_star, lambda_star,
-# sigma, seeds; the settled patterned points with lambda <= L/2) and
+# sigma, seeds, box_bound; the recorded patterned points with lambda <= L/2,
+# drawn open where the box holds fewer than three wavelengths) and
 # fig1/summary.csv (panels a and b: columns panel, f_star, lambda_star, settled),
 # where fig1 is the Figure 1 folder beside data unless named.
 # Log-log axes, as the paper's. Writes out.png and out.pdf.
@@ -51,10 +52,15 @@ do for [kind in "png pdf"] {
     set terminal pdfcairo size 7in,5.25in font "Sans,11"
   }
   set output out.'.'.kind
-  plot src every ::1 using ($1 == 2.71 ? $2 : NaN):3:4 with yerrorbars pt 7 ps 1.2 lc rgb "#1f77b4" \
+  plot src every ::1 using ($1 == 2.71 && $6 == 0 ? $2 : NaN):3:4 with yerrorbars pt 7 ps 1.2 lc rgb "#1f77b4" \
          title sprintf("N = 2.71 (%d points)", n271), \
-       src every ::1 using ($1 == 5.42 ? $2 : NaN):3:4 with yerrorbars pt 5 ps 1.2 lc rgb "#d62728" \
+       src every ::1 using ($1 == 2.71 && $6 == 1 ? $2 : NaN):3:4 with yerrorbars pt 6 ps 1.2 lc rgb "#1f77b4" \
+         notitle, \
+       src every ::1 using ($1 == 5.42 && $6 == 0 ? $2 : NaN):3:4 with yerrorbars pt 5 ps 1.2 lc rgb "#d62728" \
          title sprintf("N = 5.42 (%d points)", n542), \
+       src every ::1 using ($1 == 5.42 && $6 == 1 ? $2 : NaN):3:4 with yerrorbars pt 4 ps 1.2 lc rgb "#d62728" \
+         notitle, \
+       NaN with points pt 4 ps 1.2 lc rgb "#555555" title "open: fewer than 3 wavelengths in the box (not judged)", \
        marks every ::1 using ((strcol(1) eq "a" || strcol(1) eq "b") && strcol(24) eq "yes" ? $3 : NaN):10 \
          with points pt 6 ps 2.5 lw 2 lc rgb "black" title "Figure 1 (a), (b): N = 5.42"
   unset output
