@@ -13,19 +13,19 @@
 // fewer than kMinWavelengthsPerBox wavelengths (box-bound: drawn, open, but not
 // judged), because our own boxes move lambda well before L/2 (data/box_size:
 // at 2.3 to 2.6 wavelengths per box, lambda is 19 to 46 % off its L = 100 D
-// value). Flat points are left out and counted. The wavelength settles long before the class does: in the
-// paper-scale Figure 1 panels lambda* is within 5 % of its settled value from
-// cycle 40 to 70 while the class takes 270 to 640 cycles (data/cost_error/
-// converged.csv, `make cost-error`). So a point counts once it is recorded
-// (settled, or run to its cap) with at least kMinCycles cycles, whatever its
-// class; curve.csv names the class of each point, and the verdict counts the
-// disordered ones.
+// value). Flat points are left out and counted. The wavelength settles long
+// before the class does: in the paper-scale Figure 1 panels lambda* is within
+// 5 % of its settled value from cycle 40 to 70 while the class takes 270 to
+// 640 cycles (data/cost_error/converged.csv, `make cost-error`). So a point
+// counts once it is recorded (settled, or run to its cap) with at least
+// kMinCycles cycles, whatever its class; summary.csv names the class of each
+// point, and the verdict counts the disordered ones.
 //
 //   fig2 run [--jobs J] | point NAME | list | verdict   (model/run/sweep_cli.hpp)
 //
 // Writes data/fig2/summary.csv (one row per point), data/fig2/curve.csv (the
-// points used, by depth and f*, with their error bars: gnuplot's input) and
-// data/fig2/verdict.csv.
+// points drawn, by depth and f*, with their error bars and whether box-bound:
+// gnuplot's input) and data/fig2/verdict.csv.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
