@@ -44,6 +44,7 @@ using namespace granular;
 namespace {
 
 constexpr double kCollapseTolerance = 0.15;  // relative RMS difference of lambda* between the depths
+constexpr int kMinSharedFStar = 3;           // f* judged at both depths before the collapse is decided
 constexpr double kPaperKink = 0.5;
 constexpr double kKinkWindow = 0.1;   // "near f* ~ 0.5": the break within [0.4, 0.6]
 constexpr double kSlopeSigmas = 2.0;  // the slopes differ by more than this many standard errors
@@ -173,7 +174,7 @@ int verdict(const Sweep& sweep) {
                       a.f_star, a.lambda_star, a.sigma, curves.begin()->first, b.lambda_star, b.sigma,
                       std::next(curves.begin())->first, 100.0 * rel);
         }
-    if (shared >= 3) {
+    if (shared >= kMinSharedFStar) {
       rms = std::sqrt(sum / shared);
       collapse = rms <= kCollapseTolerance ? "agrees" : "differs";
     }
@@ -183,7 +184,8 @@ int verdict(const Sweep& sweep) {
   // Undecided, "ours" says why: how many f* were run at both depths, and how many of them were box-bound.
   const std::string collapse_ours =
       std::isnan(rms) ? std::to_string(shared) + " of " + std::to_string(shared + shared_box_bound) +
-                            " f* at both depths judged (the rest box-bound); 3 needed"
+                            " f* at both depths judged (the rest box-bound); " +
+                            std::to_string(kMinSharedFStar) + " needed"
                       : number_or_empty(rms);
   verdicts << "lambda* collapses over depth,collapse," << collapse_ours << ",," << kCollapseTolerance << ','
            << collapse << ',' << shared << ',' << core_hours << '\n';
