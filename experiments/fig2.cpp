@@ -13,7 +13,10 @@
 // fewer than kMinWavelengthsPerBox wavelengths (box-bound: drawn, open, but not
 // judged), because our own boxes move lambda well before L/2 (data/box_size:
 // at 2.3 to 2.6 wavelengths per box, lambda is 19 to 46 % off its L = 100 D
-// value). Flat points are left out and counted. The wavelength settles long
+// value). Where a depth and f* were run in more than one box, the widest box's
+// rows stand for it and the narrower ones are superseded (counted, not drawn):
+// the wider box is the one whose lambda the box does not set. Flat points are
+// left out and counted. The wavelength settles long
 // before the class does: in the paper-scale Figure 1 panels lambda* is within
 // 5 % of its settled value from cycle 40 to 70 while the class takes 270 to
 // 640 cycles (data/cost_error/converged.csv, `make cost-error`). So a point
@@ -24,8 +27,8 @@
 //   fig2 run [--jobs J] | point NAME | list | verdict   (model/run/sweep_cli.hpp)
 //
 // Writes data/fig2/summary.csv (one row per point), data/fig2/curve.csv (the
-// points drawn, by depth and f*, with their error bars and whether box-bound:
-// gnuplot's input) and data/fig2/verdict.csv.
+// points drawn, by depth and f*, with their error bars, whether box-bound and
+// their box: gnuplot's input) and data/fig2/verdict.csv.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -52,31 +55,44 @@ constexpr double kMinCycles = 100;    // twice the cycles lambda* needed in data
 constexpr double kMinWavelengthsPerBox = 3.0;  // fewer: box-bound (above), drawn but left out of both statements
 
 struct CurvePoint {
-  double f_star = 0.0, lambda_star = 0.0, sigma = 0.0;
+  double f_star = 0.0, lambda_star = 0.0, sigma = 0.0, box = 0.0;
   int seeds = 0;
   bool box_bound = false;  // a seed's box holds fewer than kMinWavelengthsPerBox wavelengths
 };
 
 int verdict(const Sweep& sweep) {
   const CsvTable t = CsvTable::read(sweep.out_dir + "/summary.csv");
+  const auto depth_of = [&](std::size_t r) { return std::round(t.number(r, "depth") * 100.0) / 100.0; };
+  const auto box_of = [&](std::size_t r) { return t.has("box") ? t.number(r, "box") : 0.0; };
+  const auto usable = [&](std::size_t r) { return row_recorded(t, r) && t.number(r, "cycles") >= kMinCycles; };
+  std::map<std::pair<double, double>, double> widest_box;  // per depth and f*, over the usable rows
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (usable(r)) {
+      double& w = widest_box[{depth_of(r), t.number(r, "f_star")}];
+      w = std::max(w, box_of(r));
+    }
   // Per depth and f*: the settled patterned points' lambda* over seeds.
   struct Acc {
     std::vector<double> values, window_spreads;
+    double box = 0.0;
     bool box_bound = false;
   };
   std::map<double, std::map<double, Acc>> by_depth;
   std::map<double, std::pair<int, int>> flat_of;  // per depth: flat points, recorded points
-  int not_settled = 0, unpatterned = 0, too_long = 0, box_bound = 0, disordered = 0;
+  int not_settled = 0, superseded = 0, unpatterned = 0, too_long = 0, box_bound = 0, disordered = 0;
   double core_hours = 0.0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
     core_hours += t.number(r, "core_hours");
-    const bool recorded = row_recorded(t, r);
-    if (!recorded || t.number(r, "cycles") < kMinCycles) {
+    if (!usable(r)) {
       ++not_settled;
       continue;
     }
+    if (box_of(r) < widest_box.at({depth_of(r), t.number(r, "f_star")})) {
+      ++superseded;
+      continue;
+    }
     const std::string pattern = t.cell(r, "pattern");
-    auto& [flat, recorded_here] = flat_of[std::round(t.number(r, "depth") * 100.0) / 100.0];
+    auto& [flat, recorded_here] = flat_of[depth_of(r)];
     ++recorded_here;
     if (pattern == "flat") {
       ++flat;
@@ -88,7 +104,8 @@ int verdict(const Sweep& sweep) {
       ++too_long;
       continue;
     }
-    Acc& a = by_depth[std::round(t.number(r, "depth") * 100.0) / 100.0][t.number(r, "f_star")];
+    Acc& a = by_depth[depth_of(r)][t.number(r, "f_star")];
+    a.box = box_of(r);
     if (t.number(r, "lambda_over_box") * kMinWavelengthsPerBox > 1.0) {
       ++box_bound;
       a.box_bound = true;
@@ -111,7 +128,7 @@ int verdict(const Sweep& sweep) {
     std::sort(seed_spreads.begin(), seed_spreads.end());
     const double typical_seed = seed_spreads.empty() ? 0.0 : seed_spreads[seed_spreads.size() / 2];
     for (const auto& [f, a] : points) {
-      CurvePoint c{f, 0.0, 0.0, static_cast<int>(a.values.size()), a.box_bound};
+      CurvePoint c{f, 0.0, 0.0, a.box, static_cast<int>(a.values.size()), a.box_bound};
       double window = 0.0, v = 0.0;
       for (double x : a.values) c.lambda_star += x / static_cast<double>(a.values.size());
       for (double s : a.window_spreads) window += s * s / static_cast<double>(a.window_spreads.size());
@@ -124,18 +141,18 @@ int verdict(const Sweep& sweep) {
   std::ostringstream curve;
   curve << "# Figure 2: lambda* = lambda/H (dimensionless) against f* at Gamma = 3, recorded points that are not "
            "flat, with lambda <= L/2; sigma combines the window's spread and the seeds'; box_bound 1 where a box "
-           "holds fewer than " << kMinWavelengthsPerBox << " wavelengths (not judged)\n"
-        << "depth,f_star,lambda_star,sigma,seeds,box_bound\n";
+           "holds fewer than " << kMinWavelengthsPerBox << " wavelengths (not judged); box (D) the widest run there\n"
+        << "depth,f_star,lambda_star,sigma,seeds,box_bound,box\n";
   for (const auto& [depth, points] : curves)
     for (const CurvePoint& c : points)
       curve << depth << ',' << c.f_star << ',' << c.lambda_star << ',' << c.sigma << ',' << c.seeds << ','
-            << (c.box_bound ? 1 : 0) << '\n';
+            << (c.box_bound ? 1 : 0) << ',' << c.box << '\n';
   write_text_atomically(sweep.out_dir + "/curve.csv", curve.str());
 
-  std::printf("Figure 2 (%s): %zu rows; left out: %d not recorded or under %.0f cycles, %d flat, %d with lambda > "
-              "L/2, %d box-bound (fewer than %.0f wavelengths in the box; drawn, not judged); %d of those drawn are "
-              "disordered; %.2f core-hours in all\n",
-              sweep.preset.c_str(), t.rows(), not_settled, kMinCycles, unpatterned, too_long, box_bound,
+  std::printf("Figure 2 (%s): %zu rows; left out: %d not recorded or under %.0f cycles, %d superseded by a wider "
+              "box, %d flat, %d with lambda > L/2, %d box-bound (fewer than %.0f wavelengths in the box; drawn, not "
+              "judged); %d of those drawn are disordered; %.2f core-hours in all\n",
+              sweep.preset.c_str(), t.rows(), not_settled, kMinCycles, superseded, unpatterned, too_long, box_bound,
               kMinWavelengthsPerBox, disordered, core_hours);
   std::ostringstream verdicts;
   verdicts << "# the statements of Figure 2 and their verdicts (experiments/fig2.cpp); cost in core-hours\n"

@@ -290,14 +290,31 @@ std::string sweep_points(const std::string& sweep_file) {
   }
   if (std::any_of(s.points.begin(), s.points.end(), [](const SweepPoint& p) { return !p.continues_from.empty(); }))
     text << "each step begins from the final state of the one before; ";
-  const Scene& base = s.points.front().scene;
-  const auto fixed_by_base = [&](const std::string& key) { return !values.count(key); };
+  // The scene of the first point that sets none of `keys`, where the base
+  // scene's value holds; "elsewhere" when other points set them.
+  const auto left_to_base = [&](std::initializer_list<const char*> keys) -> const Scene* {
+    for (const SweepPoint& p : s.points)
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* key) {
+            return std::any_of(p.values.begin(), p.values.end(), [&](const auto& kv) { return kv.first == key; });
+          }))
+        return &p.scene;
+    return nullptr;
+  };
+  const auto elsewhere = [&](std::initializer_list<const char*> keys) {
+    return std::any_of(keys.begin(), keys.end(), [&](const char* key) { return values.count(key) > 0; })
+               ? std::string(" elsewhere")
+               : std::string();
+  };
   std::vector<std::string> sets;
-  if (fixed_by_base("drive.gamma")) sets.push_back("Γ = " + number_or_empty(base.gamma));
-  if (fixed_by_base("drive.f_star")) sets.push_back("f* = " + number_or_empty(base.f_star));
-  if (fixed_by_base("layer.depth") && fixed_by_base("layer.particles")) sets.push_back("N = " + fixed(base.depth(), 2));
-  if (fixed_by_base("layer.box")) sets.push_back("L = " + number_or_empty(base.box) + " D");
-  sets.push_back("a cap of " + std::to_string(base.cycles) + " cycles");
+  if (const Scene* b = left_to_base({"drive.gamma"}))
+    sets.push_back("Γ = " + number_or_empty(b->gamma) + elsewhere({"drive.gamma"}));
+  if (const Scene* b = left_to_base({"drive.f_star"}))
+    sets.push_back("f* = " + number_or_empty(b->f_star) + elsewhere({"drive.f_star"}));
+  if (const Scene* b = left_to_base({"layer.depth", "layer.particles"}))
+    sets.push_back("N = " + fixed(b->depth(), 2) + elsewhere({"layer.depth", "layer.particles"}));
+  if (const Scene* b = left_to_base({"layer.box"}))
+    sets.push_back("L = " + number_or_empty(b->box) + " D" + elsewhere({"layer.box"}));
+  sets.push_back("a cap of " + std::to_string(s.points.front().scene.cycles) + " cycles");
   text << "the base scene sets ";
   for (std::size_t k = 0; k < sets.size(); ++k)
     text << (k == 0 ? "" : k + 1 == sets.size() ? " and " : ", ") << sets[k];

@@ -349,23 +349,27 @@ TEST(Sweep, EpsFitVerdictDecidesTheDropFromTheRecordedWavelengths) {
 // f* = 0.2, 0.25 and 0.3, lambda* 8, 6.5 and 5.5 at both depths but 5 % longer
 // at N = 5.42: three f* judged, RMS 0.049, agrees. Lengthen the deep layer's
 // lambda at 0.2 to L/2.9 and that f* is box-bound: drawn open (curve.csv), left
-// out, and two f* are too few to decide.
-std::string fig2_collapse(double deep_lambda_over_box_at_0_2) {
+// out, and two f* are too few to decide. Run that f* again in L = 150 D, where
+// the same lambda is L/4.3, and the wider box's point stands for it: judged
+// again, the box-bound one superseded and not drawn.
+std::string fig2_collapse(double deep_lambda_over_box_at_0_2, bool wider_box_at_0_2 = false) {
   TempFolder out;
   std::filesystem::create_directories(out.path() / "fig2" / "points");
-  const auto row = [&](double f_star, double depth, double lambda_star, double over_box) {
+  const auto row = [&](double f_star, double depth, double box, double lambda_star, double over_box) {
     std::ostringstream name;
-    name << "f_star" << f_star << "_depth" << depth << "_seed1";
+    name << "f_star" << f_star << (box == 100.0 ? "" : "_box" + std::to_string(static_cast<int>(box))) << "_depth"
+         << depth << "_seed1";
     std::ofstream(out.path() / "fig2" / "points" / (name.str() + ".row.csv"))
-        << "point,f_star,depth,seed,settled,cycles,cap,pattern,lambda_star,lambda_star_spread,lambda_over_box,"
+        << "point,f_star,depth,box,seed,settled,cycles,cap,pattern,lambda_star,lambda_star_spread,lambda_over_box,"
            "core_hours\n"
-        << name.str() << ',' << f_star << ',' << depth << ",1,no,150,150,disordered," << lambda_star << ",0.05,"
-        << over_box << ",0.1\n";
+        << name.str() << ',' << f_star << ',' << depth << ',' << box << ",1,no,150,150,disordered," << lambda_star
+        << ",0.05," << over_box << ",0.1\n";
   };
   for (const auto& [f_star, lambda_star] : std::vector<std::pair<double, double>>{{0.2, 8.0}, {0.25, 6.5}, {0.3, 5.5}}) {
-    row(f_star, 2.71, lambda_star, lambda_star * 2.71 / 100.0);
-    row(f_star, 5.42, 1.05 * lambda_star, f_star == 0.2 ? deep_lambda_over_box_at_0_2 : 0.3);
+    row(f_star, 2.71, 100.0, lambda_star, lambda_star * 2.71 / 100.0);
+    row(f_star, 5.42, 100.0, 1.05 * lambda_star, f_star == 0.2 ? deep_lambda_over_box_at_0_2 : 0.3);
   }
+  if (wider_box_at_0_2) row(0.2, 5.42, 150.0, 1.05 * 8.0, deep_lambda_over_box_at_0_2 * 100.0 / 150.0);
   const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + driver("fig2") +
                           " verdict --root " + out.str() + " > " + out.str("log") + " 2>&1";
   EXPECT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
@@ -373,12 +377,16 @@ std::string fig2_collapse(double deep_lambda_over_box_at_0_2) {
   const auto at = verdict.find("lambda* collapses over depth");
   if (at == std::string::npos) return "(no collapse row in: " + verdict + ")";
   const CsvTable curve = CsvTable::read(out.str("fig2/curve.csv"));
-  int open = 0;
-  for (std::size_t r = 0; r < curve.rows(); ++r) open += curve.cell(r, "box_bound") == "1";
-  return verdict.substr(at, verdict.find('\n', at) - at) + " | open " + std::to_string(open);
+  int open = 0, wide = 0;
+  for (std::size_t r = 0; r < curve.rows(); ++r) {
+    open += curve.cell(r, "box_bound") == "1";
+    wide += curve.number(r, "box") == 150.0;
+  }
+  return verdict.substr(at, verdict.find('\n', at) - at) + " | open " + std::to_string(open) + " | of rows " +
+         std::to_string(curve.rows()) + " in L = 150 D " + std::to_string(wide);
 }
 
-TEST(Sweep, Fig2CollapseLeavesOutTheFStarWhereABoxHoldsFewerThanThreeWavelengths) {
+TEST(Sweep, Fig2CollapseLeavesOutTheFStarWhereABoxHoldsFewerThanThreeWavelengthsUnlessAWiderBoxRanIt) {
   const std::string judged = fig2_collapse(0.3);
   EXPECT_NE(judged.find("collapse,0.0487"), std::string::npos) << judged;
   EXPECT_NE(judged.find(",agrees,3,"), std::string::npos) << judged;
@@ -387,6 +395,10 @@ TEST(Sweep, Fig2CollapseLeavesOutTheFStarWhereABoxHoldsFewerThanThreeWavelengths
   EXPECT_NE(box_bound.find("2 of 3 f* at both depths judged"), std::string::npos) << box_bound;
   EXPECT_NE(box_bound.find(",not yet decided,2,"), std::string::npos) << box_bound;
   EXPECT_NE(box_bound.find("| open 1"), std::string::npos) << box_bound;
+  const std::string rerun = fig2_collapse(1.0 / 2.9, true);
+  EXPECT_NE(rerun.find("collapse,0.0487"), std::string::npos) << rerun;
+  EXPECT_NE(rerun.find(",agrees,3,"), std::string::npos) << rerun;
+  EXPECT_NE(rerun.find("| open 0 | of rows 6 in L = 150 D 1"), std::string::npos) << rerun;
 }
 
 // The box study's verdict on hand-written rows of the paper preset's points at
