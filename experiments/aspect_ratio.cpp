@@ -26,6 +26,7 @@ namespace {
 
 constexpr double kLambdaTolerance = 0.05;  // relative
 constexpr double kMinCycles = 100;         // as Figure 2's points
+constexpr double kSmallerBox = 100.0;      // D: Figure 2's, the paper's (its sweep runs some f* in a wider box too)
 
 bool recorded(const CsvTable& t, std::size_t r) {
   return row_recorded(t, r) && t.number(r, "cycles") >= kMinCycles;
@@ -45,7 +46,8 @@ int verdict(const Sweep& sweep) {
     std::size_t s = small.rows();
     for (std::size_t k = 0; have_fig2 && k < small.rows(); ++k)
       if (std::abs(small.number(k, "f_star") - scene.f_star) < 1e-9 &&
-          std::abs(small.number(k, "depth") - scene.depth()) < 0.01 && small.number(k, "seed") == scene.seed)
+          std::abs(small.number(k, "depth") - scene.depth()) < 0.01 && small.number(k, "seed") == scene.seed &&
+          small.number(k, "box") == kSmallerBox)
         s = k;
     const bool both = recorded(t, r) && s < small.rows() && recorded(small, s);
     std::string verdict = "not yet decided", change, error;
