@@ -1,14 +1,14 @@
 # A simulated phase diagram at N = 5.42 (the paper's Figure 3 is the
 # experiment's): the class and wave period of every step of the ramps of
-# Gamma at four f*, the up leg left of its column and the down leg right of
-# it, with the paper's heuristic lines Gamma_c = pi^2/4, Gamma_c2 =
+# Gamma at four f* (below Gamma = 3.5, at three of them, the onset claim's
+# ramps), the up leg left of its column and the down leg right of it, with the paper's heuristic lines Gamma_c = pi^2/4, Gamma_c2 =
 # (2 pi)^2/6.8, f*_ss = 1/sqrt(8) (f/2) and f*_ss2 = 1/sqrt(2) (f/4), and the
 # Figure 1 panels (a)-(h) at their (f*, Gamma).
 #
 #   gnuplot -e "data='data/phase_diagram'; out='figures/fig3'" figures/fig3.gp
 #
 # Reads data/diagram.csv (written by `phase_diagram verdict`: ramp, f_star,
-# gamma, leg, pattern, period, settled) and fig1/summary.csv (panel, gamma,
+# gamma, leg, pattern, period, settled, claim) and fig1/summary.csv (panel, gamma,
 # f_star, ...), where fig1 is the Figure 1 folder beside data unless named.
 # Writes out.png and out.pdf.
 

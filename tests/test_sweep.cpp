@@ -523,6 +523,54 @@ TEST(Sweep, GammaCVerdictBoundsTheOnsetOfARampWithoutACrossing) {
   EXPECT_NE(gamma_c_verdict({"flat"}).find(",not yet decided,"), std::string::npos);
 }
 
+// The phase diagram draws the onset claim's ramps at its depth beside its own,
+// on hand-written rows of both quick presets' ramps: its own at f* = 0.45
+// (Gamma 2, 6, 2: flat, squares at f/4, flat) and the onset claim's at 0.44
+// (2.2, 3, 2.2: flat, squares at f/2, flat). diagram.csv holds the six steps,
+// each with the claim that ran it; an onset is judged only on the ramps that
+// reach it (f/2 on both, f/4 on its own alone: the onset claim's stops at 3),
+// and the onset claim's squares count in the f/2 crossover.
+TEST(Sweep, PhaseDiagramDrawsTheOnsetClaimsRampsAndJudgesEachOnsetOnTheRampsThatReachIt) {
+  TempFolder out;
+  const auto ramp = [&](const std::string& claim, const std::string& name, const std::string& f_star,
+                        const std::vector<std::string>& gammas, const std::vector<std::string>& states) {
+    const std::filesystem::path points = out.path() / "quick" / claim / "points";
+    std::filesystem::create_directories(points);
+    for (std::size_t k = 0; k < gammas.size(); ++k) {
+      const std::string point = name + "_step0" + std::to_string(k) + "_gamma" + gammas[k];
+      std::ofstream(points / (point + ".row.csv"))
+          << "point,gamma,f_star,depth,cycles,cap,settled,pattern,period,core_hours\n"
+          << point << ',' << gammas[k] << ',' << f_star << ",5.42,60,4,yes," << states[k] << ",0.1\n";
+    }
+  };
+  ramp("phase_diagram", "f_star0.45_seed1", "0.45", {"2", "6", "2"}, {"flat,f", "squares,f/4", "flat,f"});
+  ramp("gamma_c", "f_star0.44_seed1", "0.44", {"2.2", "3", "2.2"}, {"flat,f", "squares,f/2", "flat,f"});
+  for (const std::string claim : {"gamma_c", "phase_diagram"}) {
+    const std::string run = "cd " + std::string(GRANULAR_SOURCE_DIR) + " && " + driver(claim) +
+                            " verdict --preset quick --root " + out.str() + " > " + out.str("log") + " 2>&1";
+    ASSERT_EQ(std::system(run.c_str()), 0) << granular::testing::read_text(out.str("log"));
+  }
+  const CsvTable diagram = CsvTable::read(out.str("quick/phase_diagram/diagram.csv"));
+  ASSERT_EQ(diagram.rows(), 6u);
+  int borrowed = 0;
+  for (std::size_t r = 0; r < diagram.rows(); ++r) borrowed += diagram.cell(r, "claim") == "gamma_c";
+  EXPECT_EQ(borrowed, 3);
+  const std::string verdict = granular::testing::read_text(out.str("quick/phase_diagram/verdict.csv"));
+  const auto line = [&](const std::string& start) {
+    const auto at = verdict.find(start);
+    return at == std::string::npos ? "(no row " + start + ")" : verdict.substr(at, verdict.find('\n', at) - at);
+  };
+  EXPECT_NE(line("f/2 waves going up at f* = 0.44 (gamma_c's ramp)").find(",2.6,0.4,0.5,agrees,"), std::string::npos)
+      << verdict;
+  EXPECT_EQ(verdict.find("f/4 waves going up at f* = 0.44"), std::string::npos) << verdict;
+  EXPECT_NE(line("f/2 waves going up at f* = 0.45 (phase_diagram's ramp)").find(",above 6"), std::string::npos)
+      << verdict;
+  EXPECT_NE(line("f/4 waves going up at f* = 0.45 (phase_diagram's ramp)").find(",4,2,0.5,differs,"),
+            std::string::npos) << verdict;
+  EXPECT_NE(line("squares below f*_ss and stripes above (f/2 steps)").find(",0 of 1 steps,"), std::string::npos)
+      << verdict;
+}
+
 // model/run/ramps.hpp on a hand-made ramp: its legs split at its highest
 // Gamma, onsets are midpoints of the crossing steps, and an up leg run to its
 // top with no crossing bounds its onset beyond its steps.

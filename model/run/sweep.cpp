@@ -151,6 +151,7 @@ Sweep load_sweep(const std::string& path, const std::string& preset, const std::
   s.claim = head["claim"].value_or(std::string{});
   const std::string base = head["base"].value_or(std::string{});
   if (s.claim.empty() || base.empty()) throw std::runtime_error(path + ": [sweep] needs claim and base");
+  s.root = root;
   s.out_dir = root + (preset == "paper" ? "" : "/" + preset) + "/" + s.claim;
 
   const toml::table* presets = file["preset"].as_table();
@@ -251,6 +252,11 @@ Sweep load_sweep(const std::string& path, const std::string& preset, const std::
     }
   }
   return s;
+}
+
+Sweep load_sibling_sweep(const Sweep& sweep, const std::string& claim) {
+  const std::filesystem::path file = std::filesystem::path(sweep.source).parent_path() / (claim + ".toml");
+  return load_sweep(file.string(), sweep.preset, sweep.root);
 }
 
 std::size_t find_point(const Sweep& sweep, const std::string& name_or_index) {

@@ -53,7 +53,7 @@ struct SweepPoint {
 
 struct Sweep {
   std::string claim, preset, source;  // source: the sweep file
-  std::string out_dir;
+  std::string root, out_dir;          // out_dir: ROOT[/PRESET]/CLAIM
   SettleCriterion settle;
   std::vector<std::string> varied_keys;  // every varied key but initial.seed, in order of first appearance
   std::vector<SweepPoint> points;
@@ -62,6 +62,10 @@ struct Sweep {
 // Throws SceneError (naming the point and the key) for a point whose scene is
 // invalid, std::runtime_error for a malformed sweep file or an unknown preset.
 [[nodiscard]] Sweep load_sweep(const std::string& path, const std::string& preset, const std::string& root = "data");
+
+// Another claim's sweep, CLAIM.toml beside this one's file, with its preset
+// and root: for a claim that draws on the points another claim records.
+[[nodiscard]] Sweep load_sibling_sweep(const Sweep& sweep, const std::string& claim);
 
 // The index of a point by name or by number; throws naming the sweep otherwise.
 [[nodiscard]] std::size_t find_point(const Sweep& sweep, const std::string& name_or_index);
