@@ -35,7 +35,7 @@ set xrange [0.15:1.0]
 set yrange [1.5:8.0]
 set key outside right top box
 set grid
-set title sprintf("Simulated phase diagram, N = 5.42 (Bizon et al. 1998, Fig. 3; %s, %d steps)", data, steps) noenhanced
+set title sprintf("Simulated phase diagram, N = 5.42 (Bizon et al. 1998, Fig. 3; %s, %d step%s)", data, steps, steps == 1 ? "" : "s") noenhanced
 
 set arrow 1 from graph 0, first gamma_c to graph 1, first gamma_c nohead dt 2 lc rgb 'black'
 set arrow 2 from graph 0, first gamma_c2 to graph 1, first gamma_c2 nohead dt 2 lc rgb 'black'
