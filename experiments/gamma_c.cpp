@@ -10,10 +10,12 @@
 //
 // A step is patterned when its class is stripes, squares or hexagons; the
 // onsets going up and coming down are those of model/run/ramps.hpp (a crossing,
-// or on a ramp run to its end without one, a bound beyond its steps).
-// Statements, with the tolerance fixed before the runs:
+// or a bound beyond a leg's steps). Every ramp the sweep plans is judged, a
+// ramp not yet run as not yet decided. Statements, with the tolerance fixed
+// before the runs:
 //   onset    |Gamma_c(up) - pi^2/4| <= kOnsetTolerance at every f* and N ramped
-//   hysteresis  Gamma_c(down) < Gamma_c(up) at some f*
+//   hysteresis  the patterns last below Gamma_c(up) coming down (ramps.hpp's
+//            hysteretic) at some f*; differs only once every ramp has run
 //   mechanism   ("states without patterns correspond to t_d > t_g"; t_g = t_d =
 //            T/2 in the squares and stripes), from the layer trace of each
 //            recorded step whose layer lands every cycle (points/NAME.trace.csv,
@@ -29,6 +31,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "model/io/atomic_file.hpp"
@@ -93,43 +96,58 @@ int verdict(const Sweep& sweep) {
 
   std::ostringstream onsets, verdicts;
   onsets << "# onsets of f/2 patterns from the ramps (experiments/gamma_c.cpp); gamma dimensionless; up and down "
-            "legs; half_width is half the step; steps_recorded of the ramp's steps\n"
-         << "ramp,f_star,depth,gamma_c_up,up_half_width,gamma_c_down,down_half_width,steps_recorded,steps\n";
+            "legs: a crossing with half_width half the step, or a bound beyond the leg's steps (up_above: none up "
+            "to the top; up_below: patterned from the first step; down_below: patterned down to the last); "
+            "steps_recorded of the ramp's steps\n"
+         << "ramp,f_star,depth,gamma_c_up,up_half_width,up_above,up_below,gamma_c_down,down_half_width,down_below,"
+            "steps_recorded,steps\n";
   verdicts << "# the statements of claim gamma-c and their verdicts; cost in core-hours\n"
            << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n";
-  bool all_agree = true, any_hysteresis = false, crossed_both = false, decided = !ramps.empty();
+  bool all_agree = true, decided = !ramps.empty(), every_ramp_run = !ramps.empty();
+  std::string hysteresis_at;  // the f* where it shows
+  int without_hysteresis = 0;
   for (const Ramp& ramp : ramps) {
     const Onset u = onset_going_up(ramp, has_pattern), d = onset_coming_down(ramp, has_pattern);
     std::printf("ramp %s (f* = %.3f, N = %.2f): ", ramp.name.c_str(), ramp.f_star, ramp.depth);
     for (const RampStep& s : ramp.steps) std::printf("%.1f:%s%s ", s.gamma, s.pattern.c_str(), s.settled ? "" : "?");
-    std::printf("\n  Gamma_c up %.2f +- %.2f, down %.2f +- %.2f\n", u.at, u.half_width, d.at, d.half_width);
+    const auto [ours, judged] = judge_onset(ramp, u, kPaperGammaC, kOnsetTolerance);
+    std::printf("\n  %zu of %zu steps; Gamma_c up %s (%s)", ramp.steps.size(), ramp.planned.size(),
+                ours.empty() ? "not found yet" : ours.c_str(), judged.c_str());
+    if (d.found()) std::printf(", down %.2f +- %.2f", d.at, d.half_width);
+    else if (!std::isnan(d.below)) std::printf(", down below %.1f", d.below);
+    std::printf("\n");
     onsets << ramp.name << ',' << ramp.f_star << ',' << ramp.depth << ',' << number_or_empty(u.at) << ','
-           << number_or_empty(u.half_width) << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width)
-           << ',' << ramp.steps.size() << ',' << ramp.planned.size() << '\n';
-    const auto [ours, judged] = judge_onset(u, kPaperGammaC, kOnsetTolerance);
+           << number_or_empty(u.half_width) << ',' << number_or_empty(u.above) << ',' << number_or_empty(u.below)
+           << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width) << ','
+           << number_or_empty(d.below) << ',' << ramp.steps.size() << ',' << ramp.planned.size() << '\n';
     if (judged == "not yet decided") decided = false;
     else all_agree = all_agree && judged == "agrees";
-    if (u.found() && d.found()) {
-      crossed_both = true;
-      any_hysteresis = any_hysteresis || d.at < u.at;
-    }
+    const std::optional<bool> h = hysteretic(ramp, has_pattern);
+    if (h == true && hysteresis_at.empty()) hysteresis_at = fixed(ramp.f_star, 2);
+    without_hysteresis += h == false;
+    every_ramp_run = every_ramp_run && ramp.complete();
     verdicts << "onset going up at f* = " << ramp.f_star << " and N = " << fixed(ramp.depth, 2) << ','
              << kPaperGammaC << ',' << ours << ',' << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ','
              << judged << ',' << core_hours << '\n';
   }
   const std::string onset = decided ? (all_agree ? "agrees" : "differs") : "not yet decided";
+  // Seen on one ramp, it agrees; it differs only when every ramp has run and
+  // some crossed both ways without it.
+  const std::string hysteresis = !hysteresis_at.empty()                          ? "agrees"
+                                 : every_ramp_run && without_hysteresis > 0 ? "differs"
+                                                                            : "not yet decided";
   std::printf("onset: %s (tolerance %.2f about %.3f); hysteresis: %s\n", onset.c_str(), kOnsetTolerance,
-              kPaperGammaC, any_hysteresis ? "seen" : "not seen");
+              kPaperGammaC, hysteresis.c_str());
   // Its cost, a millisecond that differs from run to run, is in the one-ball
   // table (data/one_ball/summary.csv, wall_ms), not here: this file must follow
   // from the data alone (make verify).
   verdicts << "one-ball model's marginal Gamma," << kPaperGammaC << ',' << model.root.gamma << ",," << kOnsetTolerance
            << ',' << (std::abs(model.root.gamma - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs") << ",\n";
-  verdicts << "onset hysteretic,yes," << (any_hysteresis ? "yes" : "no") << ",,,"
-           << (any_hysteresis                 ? "agrees"
-               : decided && crossed_both ? "differs"
-                                         : "not yet decided")  // needs a ramp that crossed both ways
-           << ',' << core_hours << '\n';
+  verdicts << "onset hysteretic,yes,"
+           << (!hysteresis_at.empty()     ? "yes at f* = " + hysteresis_at
+               : without_hysteresis > 0 ? "no on " + count_of(without_hysteresis, "ramp")
+                                        : std::string())
+           << ",,," << hysteresis << ',' << core_hours << '\n';
   mechanism(sweep, ramps, core_hours, verdicts);
   write_text_atomically(sweep.out_dir + "/onsets.csv", onsets.str());
   write_text_atomically(sweep.out_dir + "/verdict.csv", verdicts.str());

@@ -8,16 +8,24 @@
 // period go into diagram.csv, which figures/fig3.gp draws with the paper's
 // heuristic lines.
 //
-// The paper's statements, with the tolerances fixed before the runs (the
-// ramps step Gamma by 0.5, so an onset is known to +- 0.25):
+// Its own ramps begin from a fresh layer at their first step, not from the
+// onset claim's state at Gamma = 3.2: the two claims' ramps meet in the
+// diagram, not in the layer.
+//
+// The paper's statements, with the tolerances fixed before the runs (its own
+// ramps step Gamma by 0.5, so an onset there is known to +- 0.25; the onset
+// claim's by 0.2):
 //   f/2 onset   going up, the first step with waves at f/2 (not flat: the
 //               waves' period, from the kept fields, whatever the class)
 //               within kOnsetTolerance of Gamma_c = pi^2/4 ~ 2.47, at every f*
 //               (the onsets of model/run/ramps.hpp). By the period, not the
-//               class: the boxes hold about two f/4 wavelengths, where the
-//               classifier reads a pattern as disordered (lambda > 0.4 L).
-//               Judged on each ramp whose steps lie on both sides of the
-//               paper's value (those of the two sweeps that reach it).
+//               class: near an onset the waves are mostly disordered, and
+//               where a box holds fewer than 2.5 wavelengths (lambda > 0.4 L)
+//               the classifier reads any pattern so. A weaker statement than
+//               the onset claim's (patterns, within 0.3 on its 0.2 steps),
+//               so the two may differ on the same ramp. Judged on each ramp
+//               whose planned steps lie on both sides of the paper's value
+//               (those of the two sweeps that reach it).
 //   f/4 onset   the same for waves at f/4 against Gamma_c2 = (2 pi)^2/6.8 ~ 5.81
 //   f*_ss       among the steps with f/2 squares or stripes, squares below
 //               1/sqrt(8) ~ 0.35 and stripes above, in at least kShareToAgree
@@ -47,7 +55,7 @@ constexpr double kGammaC = std::numbers::pi * std::numbers::pi / 4.0;
 constexpr double kGammaC2 = 4.0 * std::numbers::pi * std::numbers::pi / 6.8;
 const double kFssStar = 1.0 / std::sqrt(8.0);
 const double kFss2Star = 1.0 / std::sqrt(2.0);
-constexpr double kOnsetTolerance = 0.5;  // a step of the ramps
+constexpr double kOnsetTolerance = 0.5;  // a step of its own ramps
 constexpr double kShareToAgree = 0.8;
 constexpr double kDepth = 5.42;  // the phase diagram's, and of the onset claim's ramps drawn with it
 
@@ -87,7 +95,7 @@ int verdict(const Sweep& sweep) {
     int consistent = 0, counted = 0, below = 0, above = 0;  // below, above: steps on each side of f_star
   } ss{kFssStar}, ss2{kFss2Star};
   for (const auto& [ramp, claim] : ramps) {
-    const std::size_t top = ramp.up().size() - 1;
+    const std::size_t top = ramp.up().empty() ? 0 : ramp.up().size() - 1;
     std::printf("ramp %s of %s (f* = %.3f):", ramp.name.c_str(), claim.c_str(), ramp.f_star);
     for (std::size_t k = 0; k < ramp.steps.size(); ++k) {
       const RampStep& s = ramp.steps[k];
@@ -107,10 +115,11 @@ int verdict(const Sweep& sweep) {
       if (!(*lowest < paper && paper < *highest)) continue;  // a ramp that does not reach it has nothing to say
       const std::string p = period;
       const Onset u = onset_going_up(ramp, [&](const RampStep& s) { return s.pattern != "flat" && s.period == p; });
-      const auto [ours, judged] = judge_onset(u, paper, kOnsetTolerance);
+      const auto [ours, judged] = judge_onset(ramp, u, paper, kOnsetTolerance);
       v << p << " waves going up at f* = " << ramp.f_star << " (" << claim << "'s ramp)," << paper << ',' << ours << ','
         << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ',' << judged << ',' << core_hours << '\n';
-      std::printf("  %s onset going up: %s (%s)\n", p.c_str(), ours.c_str(), judged.c_str());
+      std::printf("  %s onset going up: %s (%s)\n", p.c_str(), ours.empty() ? "not found yet" : ours.c_str(),
+                  judged.c_str());
     }
   }
   for (const auto& [name, c] : {std::pair{"f*_ss", ss}, std::pair{"f*_ss2", ss2}}) {

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -523,6 +524,29 @@ TEST(Sweep, GammaCVerdictBoundsTheOnsetOfARampWithoutACrossing) {
   EXPECT_NE(gamma_c_verdict({"flat"}).find(",not yet decided,"), std::string::npos);
 }
 
+// A ramp the sweep plans is judged before it has run: not run, not yet
+// decided, so that the onset at every f* cannot be decided on the ramps run
+// so far alone.
+TEST(Sweep, GammaCJudgesARampNotYetRunAsNotYetDecided) {
+  EXPECT_NE(gamma_c_verdict({}).find("onset going up at f* = 0.44 and N = 5.42,2.4674,not run,,0.3,not yet decided,"),
+            std::string::npos) << gamma_c_verdict({});
+}
+
+// Hysteresis on the quick ramp (Gamma 2.2, 3, 2.2): squares that last down
+// to 2.2, below their onset going up (2.6), agree; squares gone at 2.2 on
+// the only ramp, run to its end, differ; a ramp whose down leg has not yet
+// run decides nothing.
+TEST(Sweep, GammaCHysteresisIsThePatternLastingBelowItsOnsetComingDown) {
+  const auto row = [](const std::vector<std::string>& patterns) {
+    const std::string v = gamma_c_verdict_file(patterns);
+    const auto at = v.find("onset hysteretic");
+    return at == std::string::npos ? v : v.substr(at, v.find('\n', at) - at);
+  };
+  EXPECT_EQ(row({"flat", "squares", "squares"}), "onset hysteretic,yes,yes at f* = 0.44,,,agrees,0.3");
+  EXPECT_EQ(row({"flat", "squares", "flat"}), "onset hysteretic,yes,no on 1 ramp,,,differs,0.3");
+  EXPECT_EQ(row({"flat", "squares"}), "onset hysteretic,yes,,,,not yet decided,0.2");
+}
+
 // The phase diagram draws the onset claim's ramps at its depth beside its own,
 // on hand-written rows of both quick presets' ramps: its own at f* = 0.45
 // (Gamma 2, 6, 2: flat, squares at f/4, flat) and the onset claim's at 0.44
@@ -565,7 +589,8 @@ TEST(Sweep, PhaseDiagramDrawsTheOnsetClaimsRampsAndJudgesEachOnsetOnTheRampsThat
   EXPECT_EQ(verdict.find("f/4 waves going up at f* = 0.44"), std::string::npos) << verdict;
   EXPECT_NE(line("f/2 waves going up at f* = 0.45 (phase_diagram's ramp)").find(",above 6"), std::string::npos)
       << verdict;
-  EXPECT_NE(line("f/4 waves going up at f* = 0.45 (phase_diagram's ramp)").find(",4,2,0.5,differs,"),
+  // Between Gamma = 2 and 6 the f/4 onset may lie anywhere within 0.5 of 5.81: the step decides nothing.
+  EXPECT_NE(line("f/4 waves going up at f* = 0.45 (phase_diagram's ramp)").find(",4,2,0.5,not yet decided,"),
             std::string::npos) << verdict;
   EXPECT_NE(line("squares below f*_ss and stripes above (f/2 steps)").find(",0 of 1 steps,"), std::string::npos)
       << verdict;
@@ -599,6 +624,77 @@ TEST(Ramps, OnsetsAreCrossingMidpointsOrBoundsOfAnUpLegRunToItsTop) {
   climbing.steps.assign(ramp.steps.begin(), ramp.steps.begin() + 3);
   EXPECT_TRUE(std::isnan(onset_going_up(climbing, f4).above));
   EXPECT_EQ(ramp_of("f_star0.3_box100_seed1_step04_gamma2.8"), "f_star0.3_box100_seed1");
+}
+
+namespace {
+
+Ramp hand_made_ramp(const std::vector<double>& planned, const std::vector<std::string>& patterns) {
+  Ramp ramp;
+  ramp.planned = planned;
+  for (std::size_t k = 0; k < patterns.size(); ++k) ramp.steps.push_back({planned[k], patterns[k], "f/2", true, ""});
+  return ramp;
+}
+
+const StepTest kPatterned = [](const RampStep& s) { return patterned(s.pattern); };
+
+}  // namespace
+
+// An up leg that begins in the state bounds its onset below its first step,
+// whatever follows: it is not a crossing further up, and it is known before
+// the leg reaches its top.
+TEST(Ramps, AnUpLegThatBeginsInTheStateBoundsItsOnsetBelowItsFirstStep) {
+  const std::vector<double> planned = {2.0, 2.5, 3.0, 3.5, 3.0};
+  for (const auto& patterns : std::vector<std::vector<std::string>>{{"squares", "squares", "flat", "flat"},
+                                                                   {"squares", "flat", "squares"},
+                                                                   {"stripes"}}) {
+    const Onset up = onset_going_up(hand_made_ramp(planned, patterns), kPatterned);
+    EXPECT_FALSE(up.found());
+    EXPECT_DOUBLE_EQ(up.below, 2.0);
+  }
+  const Onset late = onset_going_up(hand_made_ramp(planned, {"flat", "squares", "flat", "squares"}), kPatterned);
+  EXPECT_DOUBLE_EQ(late.at, 2.25);  // the first crossing
+}
+
+// Coming down, a state that lasts to the end of the ramp is bounded below its
+// last step, and lasting below its onset going up is hysteresis; one lost at
+// or above that onset is not; a down leg still under way that has not gone
+// below the onset decides nothing.
+TEST(Ramps, AStateLastingBelowItsOnsetComingDownIsHysteretic) {
+  const std::vector<double> planned = {2.0, 2.5, 3.0, 2.5, 2.0};
+  const Ramp lasting = hand_made_ramp(planned, {"flat", "squares", "squares", "squares", "squares"});
+  EXPECT_DOUBLE_EQ(onset_coming_down(lasting, kPatterned).below, 2.0);
+  EXPECT_EQ(hysteretic(lasting, kPatterned), true);
+  const Ramp lost = hand_made_ramp(planned, {"flat", "squares", "squares", "squares", "flat"});
+  EXPECT_DOUBLE_EQ(onset_coming_down(lost, kPatterned).at, 2.25);
+  EXPECT_EQ(hysteretic(lost, kPatterned), false);
+  const Ramp early = hand_made_ramp(planned, {"flat", "squares", "squares", "flat"});
+  EXPECT_DOUBLE_EQ(onset_coming_down(early, kPatterned).at, 2.75);
+  EXPECT_EQ(hysteretic(early, kPatterned), false);
+  const Ramp under_way = hand_made_ramp(planned, {"flat", "squares", "squares", "squares"});
+  EXPECT_TRUE(std::isnan(onset_coming_down(under_way, kPatterned).below));
+  EXPECT_EQ(hysteretic(under_way, kPatterned), std::nullopt);
+  const Ramp climbing = hand_made_ramp(planned, {"flat", "squares"});
+  EXPECT_FALSE(onset_coming_down(climbing, kPatterned).found());
+  EXPECT_EQ(hysteretic(climbing, kPatterned), std::nullopt);
+  const Ramp never = hand_made_ramp(planned, {"flat", "flat", "flat", "flat", "flat"});
+  EXPECT_EQ(hysteretic(never, kPatterned), std::nullopt);
+}
+
+// A crossing agrees when its midpoint lies within the tolerance and differs
+// only when its whole step lies beyond it; a ramp not run is not run.
+TEST(Ramps, ACrossingDiffersOnlyWhenItsWholeStepLiesBeyondTheTolerance) {
+  const Ramp run = hand_made_ramp({2.0, 2.5}, {"flat", "squares"});
+  const auto judged = [&](double at, double half_width) {
+    return judge_onset(run, Onset{.at = at, .half_width = half_width}, 2.4674, 0.3).verdict;
+  };
+  EXPECT_EQ(judged(2.7, 0.1), "agrees");
+  EXPECT_EQ(judged(2.9, 0.1), "differs");          // 2.8 .. 3.0, beyond 2.77
+  EXPECT_EQ(judged(3.0, 0.25), "not yet decided");  // 2.75 .. 3.25 straddles 2.77
+  EXPECT_EQ(judged(3.25, 0.25), "differs");
+  EXPECT_EQ(judged(2.1, 0.1), "not yet decided");   // 2.0 .. 2.2 straddles 2.17
+  const OnsetVerdict none = judge_onset(hand_made_ramp({2.0, 2.5}, {}), Onset{}, 2.4674, 0.3);
+  EXPECT_EQ(none.ours, "not run");
+  EXPECT_EQ(none.verdict, "not yet decided");
 }
 
 TEST(BrokenLineFit, FindsAKnownBreakInExactData) {

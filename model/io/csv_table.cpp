@@ -101,6 +101,10 @@ std::string number_or_empty(double value) {
   return o.str();
 }
 
+std::string count_of(long long count, const std::string& noun) {
+  return std::to_string(count) + ' ' + noun + (count == 1 ? "" : "s");
+}
+
 CsvRow& CsvRow::text(std::string column, std::string cell) {
   columns_.push_back(std::move(column));
   cells_.push_back(cell.find(',') != std::string::npos ? '"' + cell + '"' : std::move(cell));

@@ -45,6 +45,9 @@ std::string fixed(double value, int decimals);
 // A number in 6 significant digits, or an empty cell for one not measured (not finite).
 std::string number_or_empty(double value);
 
+// A count and its noun, as a verdict's cells write it: "1 step", "3 steps", "0 steps".
+std::string count_of(long long count, const std::string& noun);
+
 // A row built cell by cell beside its column names, so that a header and its
 // row cannot drift apart. Text with a comma is quoted.
 class CsvRow {

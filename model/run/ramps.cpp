@@ -47,53 +47,65 @@ bool Ramp::up_complete() const {
 }
 
 std::vector<Ramp> read_ramps(const Sweep& sweep, const CsvTable& summary) {
-  std::map<std::string, std::vector<double>> planned;
-  std::map<std::string, const SweepPoint*> by_name;
-  for (const SweepPoint& pt : sweep.points) {
-    planned[ramp_of(pt.name)].push_back(pt.scene.gamma);
-    by_name[pt.name] = &pt;
-  }
+  std::map<std::string, std::size_t> row_of;
+  for (std::size_t r = 0; r < summary.rows(); ++r) row_of[summary.cell(r, "point")] = r;
   std::vector<Ramp> ramps;
-  std::map<std::string, bool> stopped;  // a ramp past a step not recorded
-  for (std::size_t r = 0; r < summary.rows(); ++r) {
-    const std::string point = summary.cell(r, "point");
-    const std::string name = ramp_of(point);
-    const auto pt = by_name.find(point);
-    if (stopped[name] || pt == by_name.end() || !point_recorded(sweep, *pt->second)) {
+  std::map<std::string, std::size_t> index_of;  // a ramp's place in ramps
+  std::map<std::string, bool> stopped;           // a ramp past a step not recorded
+  for (const SweepPoint& pt : sweep.points) {
+    const std::string name = ramp_of(pt.name);
+    const auto [at, first] = index_of.try_emplace(name, ramps.size());
+    if (first) ramps.emplace_back();
+    Ramp& ramp = ramps[at->second];
+    if (first) ramp.name = name, ramp.f_star = pt.scene.f_star, ramp.depth = pt.scene.depth();
+    ramp.planned.push_back(pt.scene.gamma);
+    const auto row = row_of.find(pt.name);
+    if (stopped[name] || row == row_of.end() || !point_recorded(sweep, pt)) {
       stopped[name] = true;
       continue;
     }
-    auto it = std::find_if(ramps.begin(), ramps.end(), [&](const Ramp& x) { return x.name == name; });
-    if (it == ramps.end()) {
-      Ramp ramp;
-      ramp.name = name;
-      ramp.f_star = summary.number(r, "f_star");
-      ramp.depth = summary.number(r, "depth");
-      ramp.planned = planned[name];
-      ramps.push_back(std::move(ramp));
-      it = ramps.end() - 1;
-    }
-    it->steps.push_back({summary.number(r, "gamma"), summary.cell(r, "pattern"), summary.cell(r, "period"),
-                         summary.cell(r, "settled") == "yes", summary.cell(r, "point")});
-    it->core_hours += summary.number(r, "core_hours");
+    const std::size_t r = row->second;
+    ramp.steps.push_back({summary.number(r, "gamma"), summary.cell(r, "pattern"), summary.cell(r, "period"),
+                          summary.cell(r, "settled") == "yes", pt.name});
+    ramp.core_hours += summary.number(r, "core_hours");
   }
   return ramps;
 }
 
 Onset onset_going_up(const Ramp& ramp, const StepTest& has) {
   const std::span<const RampStep> up = ramp.up();
+  if (up.empty()) return {};
+  if (has(up.front())) return {.below = up.front().gamma};
   Onset onset = crossing(up, has, true);
-  if (onset.found() || !ramp.up_complete() || up.empty()) return onset;
-  if (std::none_of(up.begin(), up.end(), has)) onset.above = up.back().gamma;
-  else if (std::all_of(up.begin(), up.end(), has)) onset.below = up.front().gamma;
+  if (!onset.found() && ramp.up_complete()) onset.above = up.back().gamma;
   return onset;
 }
 
-Onset onset_coming_down(const Ramp& ramp, const StepTest& has) { return crossing(ramp.down(), has, false); }
+Onset onset_coming_down(const Ramp& ramp, const StepTest& has) {
+  const std::span<const RampStep> down = ramp.down();
+  if (!ramp.up_complete() || !has(down.front())) return {};
+  Onset onset = crossing(down, has, false);
+  if (!onset.found() && ramp.complete()) onset.below = down.back().gamma;
+  return onset;
+}
 
-OnsetVerdict judge_onset(const Onset& onset, double paper, double tolerance) {
-  if (onset.found())
-    return {number_or_empty(onset.at), std::abs(onset.at - paper) <= tolerance ? "agrees" : "differs"};
+std::optional<bool> hysteretic(const Ramp& ramp, const StepTest& has) {
+  const Onset up = onset_going_up(ramp, has), down = onset_coming_down(ramp, has);
+  if (!up.found()) return std::nullopt;
+  if (down.found()) return down.at < up.at;
+  // No step down has lost the state yet: it lasts below its onset once a step there is recorded.
+  if (ramp.up_complete() && has(ramp.down().front()) && ramp.steps.back().gamma < up.at) return true;
+  return std::nullopt;
+}
+
+OnsetVerdict judge_onset(const Ramp& ramp, const Onset& onset, double paper, double tolerance) {
+  if (ramp.steps.empty()) return {"not run", "not yet decided"};
+  if (onset.found()) {
+    const double off = std::abs(onset.at - paper);
+    return {number_or_empty(onset.at), off <= tolerance                       ? "agrees"
+                                       : off - onset.half_width > tolerance ? "differs"
+                                                                            : "not yet decided"};
+  }
   if (!std::isnan(onset.above))
     return {"above " + fixed(onset.above, 1), onset.above > paper + tolerance ? "differs" : "not yet decided"};
   if (!std::isnan(onset.below))
