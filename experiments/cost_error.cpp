@@ -1,6 +1,6 @@
 // cost_error: what a wavelength costs and how far it is from the settled one
-// when it is bought with fewer cycles or a shorter averaging window (DESIGN.md
-// section 9: every claim states its cost next to its error). From the committed
+// when it is bought with fewer cycles or a shorter averaging window (every
+// claim states its cost next to its error). From the committed
 // per-cycle states of the paper-scale Figure 1 panels (data/fig1), no new run:
 //
 //   for each settled panel, each window W in {5, 10, 20, 40} cycles and each

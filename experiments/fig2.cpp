@@ -34,6 +34,7 @@
 #include <cstdio>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "model/io/atomic_file.hpp"
@@ -79,6 +80,7 @@ int verdict(const Sweep& sweep) {
   };
   std::map<double, std::map<double, Acc>> by_depth;
   std::map<double, std::pair<int, int>> flat_of;  // per depth: flat points, recorded points
+  std::map<double, std::set<double>> f_star_recorded;  // per depth, of the recorded points
   int not_settled = 0, superseded = 0, unpatterned = 0, too_long = 0, box_bound = 0, disordered = 0;
   double core_hours = 0.0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
@@ -94,6 +96,7 @@ int verdict(const Sweep& sweep) {
     const std::string pattern = t.cell(r, "pattern");
     auto& [flat, recorded_here] = flat_of[depth_of(r)];
     ++recorded_here;
+    f_star_recorded[depth_of(r)].insert(t.number(r, "f_star"));
     if (pattern == "flat") {
       ++flat;
       ++unpatterned;
@@ -158,12 +161,21 @@ int verdict(const Sweep& sweep) {
   verdicts << "# the statements of Figure 2 and their verdicts (experiments/fig2.cpp); cost in core-hours\n"
            << "statement,paper,ours,uncertainty,tolerance,verdict,points,cost_core_hours\n";
 
-  // The paper's Figure 2 has a wavelength at every f* of both depths: a flat point contradicts it.
+  // The paper's Figure 2 has a wavelength at every f* of both depths: a flat
+  // point contradicts it, and it agrees once every f* the sweep plans at the
+  // depth has a recorded point, none flat.
+  std::map<double, std::set<double>> f_star_planned;
+  for (const SweepPoint& pt : sweep.points)
+    f_star_planned[std::round(pt.scene.depth() * 100.0) / 100.0].insert(pt.scene.f_star);
   for (const auto& [depth, counts] : flat_of) {
     const auto [flat, recorded_here] = counts;
-    std::printf("N = %.2f: %d of %d recorded points flat\n", depth, flat, recorded_here);
+    const std::size_t missing = f_star_planned[depth].size() - f_star_recorded[depth].size();
+    std::printf("N = %.2f: %d of %d recorded points flat; %zu of its f* not yet recorded\n", depth, flat,
+                recorded_here, missing);
     verdicts << "a pattern at every f* at N = " << depth << ",yes," << flat << " of " << recorded_here
-             << " recorded points flat,,none," << (flat ? "differs" : "agrees") << ',' << recorded_here << ','
+             << " recorded points flat" << (missing ? "; " + std::to_string(missing) + " f* not yet recorded" : "")
+             << ",,none,"
+             << (flat ? "differs" : missing ? "not yet decided" : "agrees") << ',' << recorded_here << ','
              << core_hours << '\n';
   }
 

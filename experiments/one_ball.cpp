@@ -1,4 +1,4 @@
-// one_ball: the four transition claims of Bizon et al. (1998) (DESIGN.md section 2:
+// one_ball: the four transition claims of Bizon et al. (1998) (configs/claims.csv:
 // gamma-c, fss, gamma-c2, fss2) checked on the one-ball model of their heuristics
 // (model/theory/one_ball.hpp: a completely inelastic ball on the plate; Gamma
 // alone, lengths in A, times in T), in milliseconds.

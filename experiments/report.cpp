@@ -18,6 +18,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -153,11 +154,11 @@ void figure1(std::ostream& md, const std::string& dir, const std::string& figure
   settle_replays(md, dir);
   replicas(md, dir);
 
-  // The hard cases at scale (DESIGN.md sections 4 and 6): the deepest overlap of
+  // The hard cases at scale (docs/testing.md): the deepest overlap of
   // every run and what its regularisations did, over all its cycles.
   if (!ours.has("deepest_overlap")) return;  // a summary written before these columns
-  md << "Robustness over each whole run (from the checkpoint's diagnostics; the bound is 1e-9 D, DESIGN.md "
-        "section 6):\n\n"
+  md << "Robustness over each whole run (from the checkpoint's diagnostics; the bound is 1e-9 D, as in the hard-case "
+        "tests of docs/testing.md):\n\n"
      << "| panel | cycles | deepest overlap at a contact (D) | recorded per cycle from cycle | deepest since (D) "
         "| rebound-floor kicks | contacts made elastic (TC) |\n"
      << "|---|---|---|---|---|---|---|\n";
@@ -241,7 +242,24 @@ void embedded(std::ostream& md, const std::string& title, const std::string& pat
 // values (numbers in increasing order, so that a block of points added later
 // lands among the others), ramps as their sequence of steps, and the base
 // scene's drive, depth and box where they are not varied.
-std::string sweep_points(const std::string& sweep_file) {
+// The caps the recorded points ran with, where they differ from the sweep's
+// present one (a cap changed after some points ran): " (its recorded points
+// ran with caps of 150 and 300)", or nothing.
+std::string recorded_caps(const Sweep& s, const std::string& summary) {
+  if (!std::filesystem::exists(summary)) return "";
+  const CsvTable t = CsvTable::read(summary);
+  if (!t.has("cap")) return "";
+  std::set<long long> caps;
+  for (std::size_t r = 0; r < t.rows(); ++r) caps.insert(std::llround(t.number(r, "cap")));
+  if (caps.empty() || (caps.size() == 1 && *caps.begin() == s.points.front().scene.cycles)) return "";
+  const std::vector<long long> list(caps.begin(), caps.end());
+  std::string text = " (its recorded points ran with caps of ";
+  for (std::size_t k = 0; k < list.size(); ++k)
+    text += (k == 0 ? "" : k + 1 == list.size() ? " and " : ", ") + std::to_string(list[k]);
+  return text + ")";
+}
+
+std::string sweep_points(const std::string& sweep_file, const std::string& summary) {
   const Sweep s = load_sweep(sweep_file, "paper");
   std::vector<std::string> keys;  // in order of first appearance
   std::map<std::string, std::vector<std::string>> values;  // distinct
@@ -314,7 +332,7 @@ std::string sweep_points(const std::string& sweep_file) {
     sets.push_back("N = " + fixed(b->depth(), 2) + elsewhere({"layer.depth", "layer.particles"}));
   if (const Scene* b = left_to_base({"layer.box"}))
     sets.push_back("L = " + number_or_empty(b->box) + " D" + elsewhere({"layer.box"}));
-  sets.push_back("a cap of " + std::to_string(s.points.front().scene.cycles) + " cycles");
+  sets.push_back("a cap of " + std::to_string(s.points.front().scene.cycles) + " cycles" + recorded_caps(s, summary));
   text << "the base scene sets ";
   for (std::size_t k = 0; k < sets.size(); ++k)
     text << (k == 0 ? "" : k + 1 == sets.size() ? " and " : ", ") << sets[k];
@@ -327,7 +345,8 @@ std::string sweep_points(const std::string& sweep_file) {
 // it and, for a sweep, what the sweep file runs.
 void verdicts(std::ostream& md, const std::string& title, const std::string& dir, const std::string& what,
               const std::string& sweep_file = "") {
-  md << "## " << title << "\n\n" << what << (sweep_file.empty() ? "" : " " + sweep_points(sweep_file)) << "\n\n";
+  md << "## " << title << "\n\n"
+     << what << (sweep_file.empty() ? "" : " " + sweep_points(sweep_file, dir + "/summary.csv")) << "\n\n";
   const std::string path = dir + "/verdict.csv";
   if (!std::filesystem::exists(path)) {
     md << "Not run yet (`" << path << "` is missing).\n\n";
@@ -433,7 +452,7 @@ void shallow(std::ostream& md, const std::string& root) {
   shallow_scene.box = s.rows() ? s.number(0, "box") : 0.0;
   md << "Figure 1's (Gamma, f*) at N = " << fixed(shallow_scene.depth(), 2) << " in L = " << number_or_empty(shallow_scene.box)
      << " D (" << shallow_scene.particles << " spheres; `fig1 run PANEL --preset shallow`), from `"
-     << path << "`, beside the paper-scale panels of `" << full << "`. The class is kept where the two agree:\n\n"
+     << path << "`, beside the paper-scale panels of `" << full << "`. The class is kept where both runs settled and agree:\n\n"
      << "| panel | shallow: class | λ* | cycles | s/cycle | paper scale: class | λ* | s/cycle | class kept |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t r = 0; r < s.rows(); ++r) {

@@ -1,6 +1,6 @@
 // soak: the engine's hardest scenes for many cycles (configs/sweeps/soak.toml):
 // panels (e) and (f) of Figure 1 at their depth in L = 40 D, two seeds each,
-// 500 cycles each. The statement (DESIGN.md section 6, "Robustness"): every
+// 500 cycles each. The statement (docs/testing.md, the hard cases): every
 // point reaches its cap (no abort, no stall: a point that stops with an error
 // has no row and is listed as not run), and the deepest overlap at any contact
 // of any point stays within kOverlapBound. Beside it, per point: the rebound
@@ -21,7 +21,7 @@ using namespace granular;
 
 namespace {
 
-constexpr double kOverlapBound = 1e-9;  // D, DESIGN.md section 6
+constexpr double kOverlapBound = 1e-9;  // D, the hard-case tests' bound (tests/support.hpp)
 
 int verdict(const Sweep& sweep) {
   const CsvTable t = CsvTable::read(sweep.out_dir + "/summary.csv");
@@ -47,7 +47,7 @@ int verdict(const Sweep& sweep) {
   v << "# the soak of panels (e) and (f) in L = 40 D (experiments/soak.cpp); overlaps in D; cost in core-hours\n"
     << "statement,paper,ours,uncertainty,tolerance,verdict,cost_core_hours\n"
     << "every point runs to its cap without abort or stall," << points << " points," << capped << " of " << points
-    << " at their cap (" << cycles << " cycles),,," << (all_ran ? "agrees" : "not yet decided") << ',' << core_hours
+    << " at their cap (" << cycles << " cycles in all),,," << (all_ran ? "agrees" : "not yet decided") << ',' << core_hours
     << '\n'
     << "deepest overlap at any contact within 1e-9 D,1e-9," << number_or_empty(deepest) << ",," << kOverlapBound << ','
     << reached << ',' << core_hours << '\n';

@@ -63,7 +63,7 @@ double kinetic_energy(const Particles& particles, const std::vector<Vec3>& veloc
 // The deepest overlap among all pairs, by brute force over every pair at time t.
 double brute_force_deepest_overlap(const Simulation& sim, double t);
 
-// The overlap the hard cases allow (DESIGN.md section 6, "Robustness"), in D.
+// The overlap the hard cases allow (docs/testing.md), in D.
 inline constexpr double overlap_limit = 1e-9;
 
 // Two checkpoints bit for bit: every sphere and event dataset, the clock, the

@@ -99,7 +99,7 @@ TEST(Crossover, AgreesOnlyWhenThePaperLiesInANarrowOrderedBracket) {
   b.stripes = 0;  // one class alone
   v = judge_crossover(b, paper, 0.2);
   EXPECT_EQ(v.verdict, "not yet decided");
-  EXPECT_EQ(v.ours, "1 points of squares and 0 of stripes");
+  EXPECT_EQ(v.ours, "1 point of squares and 0 of stripes");
 }
 
 TEST(Crossover, TheWidestGapOfABandCountsEveryPointOfTheDepthAndTheBandsEnds) {

@@ -1,4 +1,4 @@
-// The hard cases of DESIGN.md section 4. Each fails if the engine stalls (runs
+// The hard cases of docs/testing.md. Each fails if the engine stalls (runs
 // past an event budget before reaching its end time), aborts (throws), returns
 // a non-finite number, or lets spheres overlap anything by more than 1e-9 D.
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // point's tangential velocity at -beta0 times its value when the contact sticks,
 // and takes mu |J_n| of tangential impulse when it slides; the spin is what that
 // impulse's torque gives. The expected numbers are worked out here from the
-// paper's law (DESIGN.md section 3), not from the engine's code.
+// paper's law (docs/model.md), not from the engine's code.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// The worst case of a hard-sphere code: a settled bed on a still plate (DESIGN.md
-// section 4), 2000 spheres about 5.5 layers deep for 100 time units. The depth
+// The worst case of a hard-sphere code: a settled bed on a still plate
+// (docs/testing.md), 2000 spheres about 5.5 layers deep for 100 time units. The depth
 // sets the load on the bottom layer, where the chatter is worst; the width only
 // how many cages chatter at once, so the box is as narrow as keeps a bed of
 // many spheres across (19 D; with 5000 spheres in 30 D the test took four

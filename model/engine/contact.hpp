@@ -1,7 +1,7 @@
 #pragma once
 // The collision operator: one instantaneous binary contact between two rigid
 // spheres, or a sphere and a wall or the plate (Walton's operator, ref. [10] of
-// Bizon et al. 1998, as written in DESIGN.md section 3).
+// Bizon et al. 1998, as docs/model.md writes it).
 //
 // Sphere 1 and body 2 touch with unit normal n pointing from 2 to 1. With radii
 // R_i, inverse masses 1/m_i and inverse moments of inertia 1/I_i (all zero for a
@@ -39,7 +39,7 @@ struct ContactLaw {
   RestitutionLaw restitution;
   double mu = 0.5;      // sliding friction coefficient
   double beta0 = 0.35;  // rotational restitution of a sticking contact
-  // Rebound floor, a named regularisation (DESIGN.md section 4): the normal
+  // Rebound floor, a named regularisation (docs/model.md): the normal
   // separation speed after the contact is at least this (sqrt(gD)). Zero turns it
   // off. It bounds the rate of a Zeno sequence (a sphere resting on the plate) at
   // (1 + Gamma) g / (2 floor) contacts per unit time, where the exact law would

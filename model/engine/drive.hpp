@@ -1,6 +1,6 @@
 #pragma once
 // The vibrating plate: z_p(t) = A sin(omega t), at mid-stroke moving up at t = 0.
-// f* = f sqrt(H/g) and Gamma = A omega^2 / g (DESIGN.md section 3).
+// f* = f sqrt(H/g) and Gamma = A omega^2 / g (docs/model.md).
 //
 // The same plate seen from a clock that starts at t0 (Simulation's clock,
 // simulation.hpp) is at_origin(t0): z_p(s) = A sin(omega s + phase) in its time

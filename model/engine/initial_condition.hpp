@@ -1,5 +1,5 @@
 #pragma once
-// The initial condition of the authors' code (DESIGN.md section 3): loose layers
+// The initial condition of the authors' code (docs/model.md): loose layers
 // on a jittered square lattice above the plate's highest point, diameters
 // uniform in [1 - spread, 1 + spread], small random vertical velocities with zero
 // total momentum, no spin, every stamp at t = 0. There is no settling stage: the

@@ -1,6 +1,6 @@
 #pragma once
 // Every parameter of a scene, in one validated struct (units: units.hpp).
-// Defaults are the paper's model (Bizon et al. 1998; DESIGN.md section 3) at
+// Defaults are the paper's model (Bizon et al. 1998; docs/model.md) at
 // Figure 1 scene (b). `validate()` checks every value against its allowed range
 // and throws SceneError naming the key and the range; nothing else reads a
 // parameter that has not passed through it.
@@ -47,7 +47,7 @@ struct Scene {
   // [material]
   ContactLaw contact{};  // epsilon, alpha, v0, mu, beta0, and the rebound floor
 
-  // [regularisation]  (DESIGN.md section 4: named model changes)
+  // [regularisation]  (docs/model.md: named model changes)
   // contact.min_rebound_speed: rebound floor (sqrt(gD)), default below.
   double tc_duration = 0.0;  // TC model (Luding & McNamara 1998): contacts within this time of
                              // a sphere's previous contact are elastic; 0 = off

@@ -25,7 +25,7 @@
 namespace granular {
 
 inline constexpr double kLayerBottomPercentile = 1.0;
-inline constexpr std::int64_t kFieldPhases = 32;  // height fields per cycle (DESIGN.md section 5)
+inline constexpr std::int64_t kFieldPhases = 32;  // height fields per cycle (docs/scenes.md, Layer record)
 inline constexpr std::int64_t kKeptCycles = 8;    // cycles of fields kept: the correlation 4 cycles apart needs 5
 
 struct LayerSample {

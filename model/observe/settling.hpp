@@ -13,7 +13,7 @@
 // B = cycles K-W .. K-1. The state has settled when
 //   1. K >= min_cycles (100 for the paper preset, 40 quick: a floor below which a
 //      steady look is more likely the slow transient from the initial lattice,
-//      which DESIGN.md section 2 puts at hundreds of cycles, than a settled state);
+//      which data/cost_error puts at hundreds of cycles, than a settled state);
 //   (Each cycle's class: classify_pattern_at, pattern.hpp, which compares Q_m
 //   with the Q_m of ideal patterns of the same wavelength in the same box, so
 //   that the few wavelengths of a 100 D box do not hide squares or hexagons.)

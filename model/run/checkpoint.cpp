@@ -75,7 +75,7 @@ std::string first_difference(const std::string& stored, const std::string& given
 }
 
 // The deepest overlap a restored state may hold (D): far above what a contact
-// leaves (DESIGN.md section 6 asks for 1e-9), far below what a damaged position gives.
+// leaves (the hard-case tests ask for 1e-9), far below what a damaged position gives.
 constexpr double restore_overlap_limit = 1e-6;
 // All pairs are scanned besides the grid's neighbours up to this many spheres.
 constexpr std::size_t all_pairs_up_to = 10000;

@@ -64,7 +64,7 @@ CrossoverVerdict judge_crossover(const CrossoverBracket& b, double paper, double
   CrossoverVerdict v;
   v.verdict = "not yet decided";
   if (!b.found()) {
-    v.ours = std::to_string(b.squares) + " points of squares and " + std::to_string(b.stripes) + " of stripes";
+    v.ours = count_of(b.squares, "point") + " of squares and " + std::to_string(b.stripes) + " of stripes";
     if (band_gap <= bound) {
       v.tolerance = "the band covered: no gap over " + fixed(max_bracket, 2);
       v.verdict = "differs";
