@@ -35,7 +35,10 @@
 // through the two lowest f/4 offsets keeps their sign down to that Gamma), the
 // apogee never reaches the plate's lowest point on the f/4 branch: the
 // marginal Gamma differs, and the height and its Gamma_c2 are judged at the
-// branch's lowest Gamma. Otherwise the box decides nothing yet.
+// branch's lowest Gamma. Where a box's f/4 runs span the whole tolerance band
+// with the offset of one sign (beyond twice its error) throughout, the marginal
+// Gamma differs too, judged at the nearest approach. Otherwise the box decides
+// nothing yet.
 //
 // The mechanism, for f/4 as for f/2 ("the behavior is the same as that of
 // their f/2 counterparts"): t_d > t_g in the flat f/4 layer (by more than
@@ -226,26 +229,39 @@ void judge_branch_end(const Branch& branch, double ends_above, const std::string
 }
 
 // Neither a sign change nor an end: the nearest approach (the Gamma whose mean
-// offset is smallest in size) is reported, and nothing is decided yet.
+// offset is smallest in size) is reported. Where the box's f/4 runs span the
+// whole tolerance band about 5.81 and every mean offset keeps one sign by more
+// than twice its standard error, the apogee meets the plate's lowest point
+// nowhere in the band: the marginal Gamma differs, and the height and its
+// Gamma_c2 are judged at the nearest approach. Otherwise nothing is decided yet.
 void judge_nearest_approach(const Branch& branch, const std::string& in_box, Verdict& v) {
   std::size_t nearest = 0;
   double lowest = 0.5, highest = -0.5;
+  bool one_sign = true;
   for (std::size_t i = 0; i < branch.size(); ++i) {
-    const double o = branch[i].second.offset;
-    lowest = std::min(lowest, o), highest = std::max(highest, o);
-    if (std::abs(o) < std::abs(branch[nearest].second.offset)) nearest = i;
+    const ApogeeSummary& a = branch[i].second;
+    lowest = std::min(lowest, a.offset), highest = std::max(highest, a.offset);
+    if (std::abs(a.offset) < std::abs(branch[nearest].second.offset)) nearest = i;
+    one_sign = one_sign && std::abs(a.offset) > 2.0 * a.offset_error &&
+               (a.offset > 0.0) == (branch.front().second.offset > 0.0);
   }
+  const double band = kTolerance * kPaperGammaC2;
+  const bool band_spanned = branch.front().first <= kPaperGammaC2 - band && branch.back().first >= kPaperGammaC2 + band;
+  const bool decided = one_sign && band_spanned;
   const ApogeeSummary& h = branch[nearest].second;
+  const double derived = 4.0 * pi * pi / (2.0 * h.height);
   const std::string ours = "no sign change: offset " + fixed(lowest, 3) + " to " + fixed(highest, 3) +
                            " cycles over Gamma = " + fixed(branch.front().first, 2) + " to " +
-                           fixed(branch.back().first, 2) + "; nearest at Gamma = " + fixed(branch[nearest].first, 2);
+                           fixed(branch.back().first, 2) + (decided ? " (the whole band)" : "") +
+                           "; nearest at Gamma = " + fixed(branch[nearest].first, 2);
   v.row("the marginal Gamma (apogee at the plate's lowest point)" + in_box, kPaperGammaC2, ours, "",
-        tolerance_of(kPaperGammaC2), "not yet decided");
+        tolerance_of(kPaperGammaC2), decided ? "differs" : "not yet decided");
   v.row("the bottom's apogee height there" + in_box + " (A)", kPaperHeight, "at the nearest: " + fixed(h.height, 3),
-        fixed(h.height_error, 3), tolerance_of(kPaperHeight), "not yet decided");
+        fixed(h.height_error, 3), tolerance_of(kPaperHeight),
+        decided ? judge(h.height, kPaperHeight) : "not yet decided");
   v.row("Gamma_c2 = (2 pi)^2/(2 h/A) with that height" + in_box, kPaperGammaC2,
-        "at the nearest: " + fixed(4.0 * pi * pi / (2.0 * h.height), 3), "", tolerance_of(kPaperGammaC2),
-        "not yet decided");
+        "at the nearest: " + fixed(derived, 3), decided ? fixed(derived * h.height_error / h.height, 3) : "",
+        tolerance_of(kPaperGammaC2), decided ? judge(derived, kPaperGammaC2) : "not yet decided");
 }
 
 }  // namespace

@@ -956,13 +956,14 @@ TEST(GammaC2, AnF4FlightEndingBeforeItsApogeeReachesThePlatesLowestPointDiffers)
 }
 
 TEST(GammaC2, ARunLandingEveryCycleFarBelowOrInAnotherBoxDecidesNothing) {
-  // The same f/4 flights; the line through their offsets changes sign by 4.0,
-  // so a run landing every cycle there leaves room for the marginal trajectory
-  // between; and one in another box says nothing of this box's branch.
+  // f/4 flights from 5.6 (part of the band about 5.81 unrun); the line through
+  // their offsets changes sign by 4.0, so a run landing every cycle there
+  // leaves room for the marginal trajectory between; and one in another box
+  // says nothing of this box's branch.
   for (const auto& [gamma, box] : {std::pair{4.0, 100.0}, std::pair{5.3, 40.0}}) {
     const std::vector<HandMadeRun> runs = {
         {.name = "below", .pattern = "flat", .box = box, .gamma = gamma, .offset = 0.0, .periods = 1},
-        {.name = "low", .pattern = "flat", .gamma = 5.5, .offset = -3.0 / 64.0},
+        {.name = "low", .pattern = "flat", .gamma = 5.6, .offset = -3.0 / 64.0},
         {.name = "high", .pattern = "stripes", .gamma = 6.1, .offset = -5.0 / 64.0}};
     const std::string verdict = gamma_c2_verdict(runs);
     const CsvTable t = verdict_table(verdict);
@@ -972,11 +973,28 @@ TEST(GammaC2, ARunLandingEveryCycleFarBelowOrInAnotherBoxDecidesNothing) {
   }
 }
 
-TEST(GammaC2, AnOffsetOfOneSignDecidesNothing) {
-  const std::string verdict = gamma_c2_verdict(-3.0 / 64.0, -1.0 / 64.0);
+// An offset of one sign over Gammas that leave part of the band about 5.81
+// (5.52 .. 6.10) unrun decides nothing: the sign may change there.
+TEST(GammaC2, AnOffsetOfOneSignDecidesNothingWhereTheRunsLeaveSomeOfTheBand) {
+  const std::string verdict =
+      gamma_c2_verdict({{.name = "low", .pattern = "flat", .gamma = 5.6, .offset = -3.0 / 64.0},
+                        {.name = "high", .pattern = "stripes", .gamma = 6.1, .offset = -1.0 / 64.0}});
   const CsvTable t = verdict_table(verdict);
   ASSERT_GE(t.rows(), 3u) << verdict;
   EXPECT_NE(t.cell(0, "ours").find("no sign change"), std::string::npos) << verdict;
   EXPECT_NE(t.cell(0, "ours").find("nearest at Gamma = 6.10"), std::string::npos) << verdict;
   for (std::size_t r = 0; r < 3; ++r) EXPECT_EQ(t.cell(r, "verdict"), "not yet decided") << verdict;
+}
+
+// Over Gammas that span the band (5.5 and 6.1), an offset of one sign says the
+// apogee meets the plate's lowest point nowhere in it: the marginal Gamma
+// differs, and the height is judged at the nearest approach.
+TEST(GammaC2, AnOffsetOfOneSignAcrossTheWholeBandDiffers) {
+  const std::string verdict = gamma_c2_verdict(-3.0 / 64.0, -1.0 / 64.0);
+  const CsvTable t = verdict_table(verdict);
+  ASSERT_GE(t.rows(), 3u) << verdict;
+  EXPECT_NE(t.cell(0, "ours").find("(the whole band); nearest at Gamma = 6.10"), std::string::npos) << verdict;
+  EXPECT_EQ(t.cell(0, "verdict"), "differs") << verdict;
+  EXPECT_NE(t.cell(1, "verdict"), "not yet decided") << verdict;
+  EXPECT_NE(t.cell(2, "verdict"), "not yet decided") << verdict;
 }
