@@ -261,29 +261,46 @@ std::string recorded_caps(const Sweep& s, const std::string& summary) {
 
 std::string sweep_points(const std::string& sweep_file, const std::string& summary) {
   const Sweep s = load_sweep(sweep_file, "paper");
-  std::vector<std::string> keys;  // in order of first appearance
-  std::map<std::string, std::vector<std::string>> values;  // distinct
-  for (const SweepPoint& pt : s.points)
-    for (const auto& [key, value] : pt.values) {
-      if (!values.count(key)) keys.push_back(key);
-      auto& v = values[key];
-      if (std::find(v.begin(), v.end(), value) == v.end()) v.push_back(value);
-    }
   const auto number_of = [](const std::string& text) {  // NaN for a string or a boolean
     char* end = nullptr;
     const double x = std::strtod(text.c_str(), &end);
     return !text.empty() && *end == '\0' ? x : NAN;
   };
-  for (auto& [key, v] : values)
-    if (std::none_of(v.begin(), v.end(), [&](const std::string& x) { return std::isnan(number_of(x)); }))
-      std::sort(v.begin(), v.end(), [&](const std::string& a, const std::string& b) { return number_of(a) < number_of(b); });
+  // Each [[points]] group apart (a group is the product of its lists), with its seeds.
+  std::vector<std::string> groups;
+  for (int g = 0;; ++g) {
+    std::vector<std::string> keys;                             // in order of first appearance
+    std::map<std::string, std::vector<std::string>> values;  // distinct
+    std::set<std::uint64_t> seeds;
+    for (const SweepPoint& pt : s.points) {
+      if (pt.group != g) continue;
+      seeds.insert(pt.scene.seed);
+      for (const auto& [key, value] : pt.values) {
+        if (!values.count(key)) keys.push_back(key);
+        auto& v = values[key];
+        if (std::find(v.begin(), v.end(), value) == v.end()) v.push_back(value);
+      }
+    }
+    if (seeds.empty()) break;
+    std::string text;
+    for (const std::string& key : keys) {
+      auto& v = values[key];
+      if (std::none_of(v.begin(), v.end(), [&](const std::string& x) { return std::isnan(number_of(x)); }))
+        std::sort(v.begin(), v.end(), [&](const std::string& a, const std::string& b) { return number_of(a) < number_of(b); });
+      text += "`" + key + "` ";
+      for (std::size_t k = 0; k < v.size(); ++k) text += (k ? ", " : "") + v[k];
+      text += "; ";
+    }
+    text += seeds.size() == 1 ? "seed " : "seeds ";
+    std::size_t k = 0;
+    for (const std::uint64_t seed : seeds) text += (k++ ? ", " : "") + std::to_string(seed);
+    groups.push_back(text);
+  }
   std::ostringstream text;
   text << "Its points (`" << sweep_file << "`, " << s.points.size() << " in all): ";
-  for (const std::string& key : keys) {
-    text << "`" << key << "` ";
-    for (std::size_t k = 0; k < values[key].size(); ++k) text << (k ? ", " : "") << values[key][k];
-    text << "; ";
-  }
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    text << (g == 0 ? "" : "; and ") << (groups.size() > 1 ? "(" + std::to_string(g + 1) + ") " : "") << groups[g];
+  if (!groups.empty()) text << "; ";
   // Each ramp: what it holds fixed, and the steps of the key it changes, in order.
   for (const SweepPoint& pt : s.points) {
     if (!pt.continues_from.empty()) continue;
@@ -318,8 +335,11 @@ std::string sweep_points(const std::string& sweep_file, const std::string& summa
         return &p.scene;
     return nullptr;
   };
+  std::set<std::string> varied;  // the keys some point sets
+  for (const SweepPoint& p : s.points)
+    for (const auto& kv : p.values) varied.insert(kv.first);
   const auto elsewhere = [&](std::initializer_list<const char*> keys) {
-    return std::any_of(keys.begin(), keys.end(), [&](const char* key) { return values.count(key) > 0; })
+    return std::any_of(keys.begin(), keys.end(), [&](const char* key) { return varied.count(key) > 0; })
                ? std::string(" elsewhere")
                : std::string();
   };
@@ -399,10 +419,11 @@ void one_ball(std::ostream& md, const std::string& dir) {
   const CsvTable t = CsvTable::read(path);
   md << "A completely inelastic ball on the plate (`model/theory/one_ball.hpp`; `make one-ball`), from `" << path
      << "`; the rows marked decides give the claim's verdict, the others stand beside them:\n\n"
-     << "| claim | quantity | paper | model | difference | tolerance | verdict | decides | cost (ms) |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+     << "| claim | quantity | unit | paper | model | difference | tolerance | verdict | decides | cost (ms) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t r = 0; r < t.rows(); ++r)
-    md << "| " << t.cell(r, "claim") << " | " << t.cell(r, "quantity") << " | " << number_or_dash(t, r, "paper_value", 4)
+    md << "| " << t.cell(r, "claim") << " | " << t.cell(r, "quantity") << " | "
+       << (t.cell(r, "unit") == "1" ? "—" : t.cell(r, "unit")) << " | " << number_or_dash(t, r, "paper_value", 4)
        << " | " << number_or_dash(t, r, "model_value", 4) << " | " << number_or_dash(t, r, "difference", 4) << " | "
        << number_or_dash(t, r, "tolerance", 3) << " | **" << t.cell(r, "verdict") << "** | " << t.cell(r, "decides")
        << " | " << number_or_dash(t, r, "wall_ms", 3) << " |\n";
@@ -435,6 +456,26 @@ void shallow_flights(std::ostream& md, const std::string& root) {
     md << (k ? flight(f, *k) : std::string("— | — | —")) << " |\n";
   }
   md << "\n";
+  // The mechanism's first half on the shallow runs: their flat panels that land every cycle.
+  const std::string classes = root + "/shallow/fig1/summary.csv";
+  if (!std::filesystem::exists(classes)) return;
+  const CsvTable c = CsvTable::read(classes);
+  int flat = 0, longer = 0;
+  std::vector<std::string> against;  // the flat panels with t_d <= t_g
+  for (std::size_t r = 0; r < s.rows(); ++r) {
+    const std::optional<std::size_t> k = c.find("panel", s.cell(r, "panel"));
+    if (!k || c.cell(*k, "pattern") != "flat" || std::abs(s.number(r, "periods_between_collisions") - 1.0) > 0.25)
+      continue;
+    ++flat;
+    if (s.number(r, "td_over_T") > s.number(r, "tg_over_T")) ++longer;
+    else against.push_back(s.cell(r, "panel"));
+  }
+  if (flat == 0) return;
+  md << "Of the shallow runs' flat panels that land every cycle, " << longer << " of " << flat
+     << " have t_d > t_g, which the mechanism asks of a flat layer";
+  for (std::size_t k = 0; k < against.size(); ++k)
+    md << (k == 0 ? "; in " : k + 1 == against.size() ? " and " : ", ") << against[k];
+  md << (against.empty() ? "" : " the layer falls longer than it rises") << ".\n\n";
 }
 
 // The paper's scaling tried as a cheap stand-in: Figure 1's drives at half the

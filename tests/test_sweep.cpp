@@ -110,6 +110,9 @@ TEST(Sweep, ExpandsEachGroupAsTheProductOfItsListsTimesItsSeeds) {
   EXPECT_EQ(s.settle.window, 2);
   EXPECT_EQ(find_point(s, "mu0_seed1"), 8u);
   EXPECT_EQ(find_point(s, "3"), 3u);
+  // Each point knows its group, so that the report lists each group apart.
+  EXPECT_EQ(s.points[7].group, 0);
+  EXPECT_EQ(s.points[8].group, 1);
   EXPECT_THROW((void)find_point(s, "no_such_point"), std::runtime_error);
 }
 
@@ -783,6 +786,7 @@ TEST(Sweep, ARampsStepsBeginEachFromTheFinalStateOfTheStepBefore) {
   EXPECT_EQ(s.points[2].name, "f_star0.44_seed1_step02_gamma2");
   EXPECT_EQ(s.points[0].continues_from, "");
   EXPECT_EQ(s.points[2].continues_from, s.points[1].name);
+  EXPECT_EQ(s.points[0].group, -1);  // a ramp's step belongs to no [[points]] group
   EXPECT_DOUBLE_EQ(s.points[1].scene.gamma, 3.0);
   EXPECT_EQ(s.varied_keys, std::vector<std::string>{});  // gamma and f* have columns of their own
 

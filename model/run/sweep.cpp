@@ -199,6 +199,7 @@ Sweep load_sweep(const std::string& path, const std::string& preset, const std::
     for (const auto& combination : product(g)) {
       for (const std::int64_t seed : g.seeds) {
         SweepPoint pt;
+        pt.group = static_cast<int>(gi);
         for (const auto& [key, value] : combination) {
           pt.values.emplace_back(key, value_text(*value));
           pt.name += leaf(key) + value_text(*value) + "_";

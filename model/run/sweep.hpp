@@ -49,6 +49,7 @@ struct SweepPoint {
   std::vector<std::pair<std::string, std::string>> values;  // varied key -> value as written
   Scene scene;
   std::string continues_from;  // a ramp step's previous step, by name; "" for every other point
+  int group = -1;              // its [[points]] group, from 0 in the file's order; -1 for a ramp's step
 };
 
 struct Sweep {
