@@ -141,8 +141,10 @@ int verdict(const Sweep& sweep) {
   // Its cost, a millisecond that differs from run to run, is in the one-ball
   // table (data/one_ball/summary.csv, wall_ms), not here: this file must follow
   // from the data alone (make verify).
-  verdicts << "one-ball model's marginal Gamma," << kPaperGammaC << ',' << model.root.gamma << ",," << kOnsetTolerance
-           << ',' << (std::abs(model.root.gamma - kPaperGammaC) <= kOnsetTolerance ? "agrees" : "differs") << ",\n";
+  // Judged as the one-ball claims judge it (data/one_ball), with their tolerance.
+  const double model_tolerance = theory::kHeuristicTolerance * kPaperGammaC;
+  verdicts << "one-ball model's marginal Gamma," << kPaperGammaC << ',' << model.root.gamma << ",," << model_tolerance
+           << ',' << (std::abs(model.root.gamma - kPaperGammaC) <= model_tolerance ? "agrees" : "differs") << ",\n";
   verdicts << "onset hysteretic,yes,"
            << (!hysteresis_at.empty()     ? "yes at f* = " + hysteresis_at
                : without_hysteresis > 0 ? "no on " + count_of(without_hysteresis, "ramp")

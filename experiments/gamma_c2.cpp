@@ -27,7 +27,7 @@
 // changes sign between two Gammas adjacent in a box's list, linear in Gamma between them;
 // its Gamma, its height h and (2 pi)^2 / (2 h/A), the paper's own step, are
 // judged against 5.81, 3.4 A and 5.81. Tolerance 5 % of the paper's value, as
-// for the one-ball model (experiments/one_ball.cpp says why). The uncertainty
+// for the one-ball model (model/theory/one_ball.hpp says why). The uncertainty
 // is the standard errors carried through the interpolation; the straight line
 // between two traced 0.2 to 0.8 apart in Gamma is an assumption besides.
 // Where a box has no sign change but its f/4 flight is seen to end (a run of
@@ -66,6 +66,7 @@
 #include "model/observe/layer_flight.hpp"
 #include "model/run/point.hpp"
 #include "model/run/sweep.hpp"
+#include "model/theory/one_ball.hpp"
 
 using namespace granular;
 
@@ -73,7 +74,7 @@ namespace {
 
 const double kPaperGammaC2 = 4.0 * pi * pi / 6.8;
 constexpr double kPaperHeight = 3.4;        // A
-constexpr double kTolerance = 0.05;         // of the paper's value
+constexpr double kTolerance = theory::kHeuristicTolerance;  // of the paper's value
 constexpr double kCenteredWithin = 0.1;     // T, |t_d - t_g| in the f/4 patterns
 
 // The apogees of every flight traced at one Gamma.

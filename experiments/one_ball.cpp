@@ -50,14 +50,9 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-// The tolerance, fixed before the first run. The paper gives these numbers as
-// heuristic estimates ("~", "about 3.4A", "in accord with experiment (Fig. 3)")
-// with no error bar: its one measured input, 3.4A, is given to two figures
-// (+-1.5 %), and the onsets it compares with are read off an experimental
-// diagram whose onsets are hysteretic. A model value within 5 % of the paper's
-// is read as the same heuristic number; outside it, as a different one. The
-// difference is printed beside every verdict.
-constexpr double kRelativeTolerance = 0.05;
+// The tolerance: theory::kHeuristicTolerance (model/theory/one_ball.hpp says
+// why). The difference is printed beside every verdict.
+constexpr double kRelativeTolerance = theory::kHeuristicTolerance;
 
 struct Comparison {
   std::string claim, quantity, unit;

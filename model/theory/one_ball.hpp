@@ -70,6 +70,17 @@
 
 namespace granular::theory {
 
+// The tolerance of the paper's heuristic numbers (Gamma_c, f*_ss, Gamma_c2,
+// f*_ss2 and the 3.4 A they rest on), relative, fixed before the first run.
+// The paper gives them as estimates ("~", "about 3.4A", "in accord with
+// experiment (Fig. 3)") with no error bar: its one measured input, 3.4A, is
+// given to two figures (+-1.5 %), and the onsets it compares with are read off
+// an experimental diagram whose onsets are hysteretic. A value within 5 % of
+// the paper's is read as the same heuristic number; outside it, as a different
+// one. The one-ball claims (experiments/one_ball.cpp) and the simulated f/4
+// marginal trajectory (experiments/gamma_c2.cpp) are judged with it.
+inline constexpr double kHeuristicTolerance = 0.05;
+
 // phi_0 = asin(1/Gamma) / (2 pi), in [0, 1/4), for Gamma > 1; nullopt for Gamma <= 1
 // (the plate never pulls away from under the ball). Throws std::invalid_argument
 // for a Gamma that is not finite.
