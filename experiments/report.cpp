@@ -375,8 +375,19 @@ void verdicts(std::ostream& md, const std::string& title, const std::string& dir
   const CsvTable t = CsvTable::read(path);
   const std::string summary = dir + "/summary.csv";
   const std::size_t rows = std::filesystem::exists(summary) ? CsvTable::read(summary).rows() : 0;
-  const std::string recorded =
+  std::string recorded =
       std::to_string(rows) + (rows == 1 ? " recorded point in `" : " recorded points in `") + summary + "`";
+  // A claim that draws another's steps beside its own (the phase diagram's diagram.csv, column claim).
+  const std::string drawn = dir + "/diagram.csv";
+  if (std::filesystem::exists(drawn)) {
+    const CsvTable d = CsvTable::read(drawn);
+    const std::string own = std::filesystem::path(dir).filename().string();
+    std::map<std::string, int> borrowed;
+    for (std::size_t r = 0; d.has("claim") && r < d.rows(); ++r)
+      if (d.cell(r, "claim") != own) ++borrowed[d.cell(r, "claim")];
+    for (const auto& [claim, steps] : borrowed)
+      recorded += ", and " + count_of(steps, "step") + " of " + claim + "'s in `" + drawn + "`";
+  }
   if (t.rows() == 0) {
     md << "`" << path << "` judges no statement yet (" << recorded << ").\n\n";
     return;
