@@ -238,10 +238,6 @@ void embedded(std::ostream& md, const std::string& title, const std::string& pat
   md << what << " `" << path << "`:\n\n```\n" << file_text(path) << "```\n\n";
 }
 
-// What a sweep file runs, read from it (never typed): each varied key with its
-// values (numbers in increasing order, so that a block of points added later
-// lands among the others), ramps as their sequence of steps, and the base
-// scene's drive, depth and box where they are not varied.
 // The caps the recorded points ran with, where they differ from the sweep's
 // present one (a cap changed after some points ran): " (its recorded points
 // ran with caps of 150 and 300)", or nothing.
@@ -259,6 +255,32 @@ std::string recorded_caps(const Sweep& s, const std::string& summary) {
   return text + ")";
 }
 
+// The engine's speed on Figure 1 scene (b) (make bench-b's table) against the
+// target, with the commit the table was taken at.
+void speed(std::ostream& md, const std::string& path) {
+  constexpr double kTargetSecondsPerCycle = 7.0;
+  embedded(md, "Speed", path,
+           "Figure 1 scene (b) at full size after a warm-up (`make bench-b`); the target is at most " +
+               fixed(kTargetSecondsPerCycle, 0) + " s per cycle,");
+  if (!std::filesystem::exists(path)) return;
+  std::istringstream in(file_text(path));
+  std::string line, commit;
+  double seconds = NAN;
+  while (std::getline(in, line)) {
+    if (line.starts_with("s/cycle: ")) seconds = std::strtod(line.c_str() + 9, nullptr);
+    if (const auto at = line.find("commit "); commit.empty() && at != std::string::npos)
+      commit = line.substr(at + 7, line.find(',', at) - at - 7);
+  }
+  if (std::isnan(seconds)) return;
+  md << "Measured " << fixed(seconds, 2) << " s per cycle" << (commit.empty() ? "" : " at commit `" + commit + "`")
+     << " against the target's " << fixed(kTargetSecondsPerCycle, 0) << ": **"
+     << (seconds <= kTargetSecondsPerCycle ? "met" : "not met") << "**.\n\n";
+}
+
+// What a sweep file runs, read from it (never typed): each [[points]] group
+// with its keys' values (numbers in increasing order, so that values added
+// later land among the others) and its seeds, ramps as their sequence of
+// steps, and the base scene's drive, depth and box where they are not varied.
 std::string sweep_points(const std::string& sweep_file, const std::string& summary) {
   const Sweep s = load_sweep(sweep_file, "paper");
   const auto number_of = [](const std::string& text) {  // NaN for a string or a boolean
@@ -628,8 +650,7 @@ int main(int argc, char** argv) {
       one_ball(md, root + "/one_ball");
       claims(md, root, figures);
       shallow(md, root);
-      embedded(md, "Speed", root + "/bench/engine_bench.txt",
-               "Figure 1 scene (b) at full size after a warm-up (`make bench-b`); the target is at most 7 s per cycle,");
+      speed(md, root + "/bench/engine_bench.txt");
     } else {
       one_ball(md, root + "/quick/one_ball");
       verdicts(md, "Figure 2 at paper scale (committed)", root + "/fig2",
