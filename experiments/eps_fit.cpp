@@ -94,7 +94,7 @@ int verdict(const Sweep& sweep) {
                            : fitted->second.pattern == "flat" ? std::string("flat")
                                                         : fixed(fitted->second.lambda, 2);
   v << "epsilon = 0.7 matches the experiment's lambda,in Figure 2 only," << ours << ','
-    << (fitted == by_epsilon.end() ? "" : number_or_empty(fitted->second.spread))
+    << (fitted == by_epsilon.end() || !std::isfinite(fitted->second.spread) ? "" : fixed(fitted->second.spread, 2))
     << ",,not decided (the experiment's value is not in the text)," << core_hours << '\n';
   std::printf("epsilon = 0.7: lambda %s%s; the experiment's value is drawn in Figure 2 only: not decided\n",
               ours.c_str(), fitted == by_epsilon.end() || fitted->second.pattern == "flat" ? "" : " D");
