@@ -23,6 +23,11 @@
 //            were written have none): t_d - t_g above twice its standard error
 //            in every flat step, and |t_d - t_g| <= kCenteredWithin in every
 //            patterned one; per step in mechanism.csv
+//   marginal trajectory  the paper's Gamma_c is where t_d = t_g: on each
+//            ramp's up leg, the Gamma where the layer's t_d - t_g first turns
+//            from positive to not (linear between the two steps; its error
+//            from their standard errors), within 5 % of pi^2/4
+//            (theory::kHeuristicTolerance, as the one-ball model's)
 //
 //   gamma_c run [--jobs J] | point NAME... | list | verdict   (model/run/sweep_cli.hpp)
 // Writes data/gamma_c/summary.csv (one row per step), onsets.csv, mechanism.csv and verdict.csv.
@@ -33,6 +38,7 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include "model/io/atomic_file.hpp"
 #include "model/io/csv_table.hpp"
@@ -59,8 +65,14 @@ void mechanism(const Sweep& sweep, const std::vector<Ramp>& ramps, double core_h
        "and the standard error of t_d - t_g\n"
     << "point,gamma,pattern,flights,periods_between_collisions,td_over_T,tg_over_T,td_minus_tg,td_minus_tg_error\n";
   int flat = 0, flat_ok = 0, patterns = 0, patterns_ok = 0;
-  for (const Ramp& ramp : ramps)
-    for (const RampStep& step : ramp.steps) {
+  std::ostringstream marginal;  // the rows of the simulated marginal trajectory, one per ramp traced going up
+  for (const Ramp& ramp : ramps) {
+    struct Traced {
+      double gamma, d, error;  // t_d - t_g and its standard error, T
+    };
+    std::vector<Traced> up;
+    for (std::size_t k = 0; k < ramp.steps.size(); ++k) {
+      const RampStep& step = ramp.steps[k];
       const std::string path = point_paths(sweep.out_dir, step.point).trace;
       if (!std::filesystem::exists(path)) continue;
       const LayerTrace tr = read_layer_trace(path);
@@ -71,8 +83,30 @@ void mechanism(const Sweep& sweep, const std::vector<Ramp>& ramps, double core_h
         << fixed(f.td_minus_tg, 5) << ',' << fixed(f.td_minus_tg_error, 5) << '\n';
       if (step.pattern == "flat") ++flat, flat_ok += f.td_minus_tg > 2.0 * f.td_minus_tg_error;
       if (patterned(step.pattern)) ++patterns, patterns_ok += std::abs(f.td_minus_tg) <= kCenteredWithin;
+      if (k < ramp.up().size()) up.push_back({step.gamma, f.td_minus_tg, f.td_minus_tg_error});
     }
+    if (up.empty()) continue;
+    // The first step up where t_d - t_g turns from positive to not, linear between it and the step before.
+    const double tolerance = theory::kHeuristicTolerance * kPaperGammaC;
+    std::string ours = "no sign change yet: t_d - t_g " + fixed(up.front().d, 3) + " to " + fixed(up.back().d, 3) +
+                       " T over Gamma = " + fixed(up.front().gamma, 1) + " to " + fixed(up.back().gamma, 1);
+    std::string uncertainty, judged = "not yet decided";
+    for (std::size_t k = 1; k < up.size(); ++k) {
+      const Traced &a = up[k - 1], &b = up[k];
+      if (!(a.d > 0.0 && b.d <= 0.0)) continue;
+      const double span = b.gamma - a.gamma, gap = a.d - b.d, at = a.gamma + span * a.d / gap;
+      const double error = span / (gap * gap) * std::hypot(b.d * a.error, a.d * b.error);
+      ours = fixed(at, 3), uncertainty = fixed(error, 3);
+      judged = std::abs(at - kPaperGammaC) <= tolerance ? "agrees" : "differs";
+      break;
+    }
+    marginal << "t_d = t_g (the marginal trajectory) going up at f* = " << ramp.f_star << " and N = "
+             << fixed(ramp.depth, 2) << ',' << kPaperGammaC << ',' << ours << ',' << uncertainty << ','
+             << fixed(tolerance, 3) << ',' << judged << ',' << core_hours << '\n';
+    std::printf("t_d = t_g going up at f* = %.2f: %s (%s)\n", ramp.f_star, ours.c_str(), judged.c_str());
+  }
   write_text_atomically(sweep.out_dir + "/mechanism.csv", m.str());
+  verdicts << marginal.str();
   const auto row = [&](const std::string& statement, int ok, int of, const std::string& tolerance) {
     verdicts << statement << ",yes," << ok << " of " << of << " steps,," << tolerance << ','
              << (of == 0 ? "not yet decided" : ok == of ? "agrees" : "differs") << ',' << core_hours << '\n';

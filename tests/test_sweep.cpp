@@ -535,6 +535,28 @@ TEST(Sweep, GammaCJudgesARampNotYetRunAsNotYetDecided) {
             std::string::npos) << gamma_c_verdict({});
 }
 
+// The simulated marginal trajectory: t_d - t_g = 2 (rest + rise) - 1 of the
+// hand-made traces (to their sampling, 1/64 T), +0.1 T at Gamma = 2.2 and
+// -0.3 T at 3.0, turns at 2.4, within 5 % of pi^2/4; positive at both steps,
+// it has not turned yet.
+TEST(Sweep, GammaCFindsTheMarginalTrajectoryWhereTdMinusTgTurnsGoingUp) {
+  const auto row = [](const std::vector<std::pair<double, double>>& flights) {
+    TempFolder dir;
+    write(dir.str("verdict.csv"), gamma_c_verdict_file({"flat", "squares"}, flights));
+    const CsvTable t = CsvTable::read(dir.str("verdict.csv"));
+    const std::optional<std::size_t> r =
+        t.find("statement", "t_d = t_g (the marginal trajectory) going up at f* = 0.44 and N = 5.42");
+    EXPECT_TRUE(r.has_value());
+    return r ? std::pair{t.cell(*r, "ours"), t.cell(*r, "verdict")} : std::pair{std::string(), std::string()};
+  };
+  const auto [turns, agrees] = row({{0.1, 0.45}, {0.0, 0.35}});
+  EXPECT_NEAR(std::stod(turns), 2.4, 0.8 * 2.0 / 64.0 / 0.4);  // the sampling's shift of either step's t_d - t_g
+  EXPECT_EQ(agrees, "agrees");
+  const auto [positive, undecided] = row({{0.2, 0.4}, {0.1, 0.45}});
+  EXPECT_NE(positive.find("no sign change yet"), std::string::npos) << positive;
+  EXPECT_EQ(undecided, "not yet decided");
+}
+
 // Hysteresis on the quick ramp (Gamma 2.2, 3, 2.2): squares that last down
 // to 2.2, below their onset going up (2.6), agree; squares gone at 2.2 on
 // the only ramp, run to its end, differ; a ramp whose down leg has not yet
