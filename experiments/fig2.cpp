@@ -163,13 +163,16 @@ int verdict(const Sweep& sweep) {
 
   // The paper's Figure 2 has a wavelength at every f* of both depths: a flat
   // point contradicts it, and it agrees once every f* the sweep plans at the
-  // depth has a recorded point, none flat.
+  // depth has a recorded point, none flat (a depth not yet run has a row too).
   std::map<double, std::set<double>> f_star_planned;
   for (const SweepPoint& pt : sweep.points)
     f_star_planned[std::round(pt.scene.depth() * 100.0) / 100.0].insert(pt.scene.f_star);
-  for (const auto& [depth, counts] : flat_of) {
-    const auto [flat, recorded_here] = counts;
-    const std::size_t missing = f_star_planned[depth].size() - f_star_recorded[depth].size();
+  for (const auto& [depth, planned] : f_star_planned) {
+    const auto [flat, recorded_here] = flat_of[depth];
+    const std::set<double>& recorded = f_star_recorded[depth];
+    const auto missing = static_cast<std::size_t>(std::count_if(planned.begin(), planned.end(), [&](double f) {
+      return std::none_of(recorded.begin(), recorded.end(), [&](double r) { return std::abs(r - f) < 1e-9; });
+    }));
     std::printf("N = %.2f: %d of %d recorded points flat; %zu of its f* not yet recorded\n", depth, flat,
                 recorded_here, missing);
     verdicts << "a pattern at every f* at N = " << depth << ",yes," << flat << " of " << recorded_here

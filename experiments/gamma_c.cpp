@@ -68,6 +68,7 @@ void mechanism(const Sweep& sweep, const std::vector<Ramp>& ramps, double core_h
   std::ostringstream marginal;  // the rows of the simulated marginal trajectory, one per ramp traced going up
   for (const Ramp& ramp : ramps) {
     struct Traced {
+      std::size_t step;
       double gamma, d, error;  // t_d - t_g and its standard error, T
     };
     std::vector<Traced> up;
@@ -83,22 +84,37 @@ void mechanism(const Sweep& sweep, const std::vector<Ramp>& ramps, double core_h
         << fixed(f.td_minus_tg, 5) << ',' << fixed(f.td_minus_tg_error, 5) << '\n';
       if (step.pattern == "flat") ++flat, flat_ok += f.td_minus_tg > 2.0 * f.td_minus_tg_error;
       if (patterned(step.pattern)) ++patterns, patterns_ok += std::abs(f.td_minus_tg) <= kCenteredWithin;
-      if (k < ramp.up().size()) up.push_back({step.gamma, f.td_minus_tg, f.td_minus_tg_error});
+      if (k < ramp.up().size()) up.push_back({k, step.gamma, f.td_minus_tg, f.td_minus_tg_error});
     }
     if (up.empty()) continue;
-    // The first step up where t_d - t_g turns from positive to not, linear between it and the step before.
+    // The first step up where t_d - t_g turns from positive to not, linear
+    // between it and the step before (adjacent steps of the ramp, both traced);
+    // or, with no turn, a bound beyond the traced steps as the onsets have.
     const double tolerance = theory::kHeuristicTolerance * kPaperGammaC;
     std::string ours = "no sign change yet: t_d - t_g " + fixed(up.front().d, 3) + " to " + fixed(up.back().d, 3) +
                        " T over Gamma = " + fixed(up.front().gamma, 1) + " to " + fixed(up.back().gamma, 1);
     std::string uncertainty, judged = "not yet decided";
+    bool turned = false;
     for (std::size_t k = 1; k < up.size(); ++k) {
       const Traced &a = up[k - 1], &b = up[k];
       if (!(a.d > 0.0 && b.d <= 0.0)) continue;
+      turned = true;
+      if (b.step != a.step + 1) {  // a step between them untraced or not landing every cycle
+        ours = "turns between Gamma = " + fixed(a.gamma, 1) + " and " + fixed(b.gamma, 1) + " (steps between untraced)";
+        break;
+      }
       const double span = b.gamma - a.gamma, gap = a.d - b.d, at = a.gamma + span * a.d / gap;
       const double error = span / (gap * gap) * std::hypot(b.d * a.error, a.d * b.error);
-      ours = fixed(at, 3), uncertainty = fixed(error, 3);
+      ours = fixed(at, 3), uncertainty = std::isfinite(error) ? fixed(error, 3) : "";
       judged = std::abs(at - kPaperGammaC) <= tolerance ? "agrees" : "differs";
       break;
+    }
+    if (!turned && up.front().d <= 0.0) {
+      ours = "below " + fixed(up.front().gamma, 1) + " (t_d - t_g " + fixed(up.front().d, 3) + " T at the first traced step)";
+      judged = up.front().gamma < kPaperGammaC - tolerance ? "differs" : "not yet decided";
+    } else if (!turned && ramp.up_complete() && up.back().step + 1 == ramp.up().size()) {
+      ours = "above " + fixed(up.back().gamma, 1) + " (" + ours.substr(std::string("no sign change yet: ").size()) + ")";
+      judged = up.back().gamma > kPaperGammaC + tolerance ? "differs" : "not yet decided";
     }
     marginal << "t_d = t_g (the marginal trajectory) going up at f* = " << ramp.f_star << " and N = "
              << fixed(ramp.depth, 2) << ',' << kPaperGammaC << ',' << ours << ',' << uncertainty << ','
@@ -150,7 +166,7 @@ int verdict(const Sweep& sweep) {
     if (d.found()) std::printf(", down %.2f +- %.2f", d.at, d.half_width);
     else if (!std::isnan(d.below)) std::printf(", down below %.1f", d.below);
     std::printf("\n");
-    onsets << ramp.name << ',' << ramp.f_star << ',' << ramp.depth << ',' << number_or_empty(u.at) << ','
+    onsets << ramp.name << ',' << ramp.f_star << ',' << fixed(ramp.depth, 2) << ',' << number_or_empty(u.at) << ','
            << number_or_empty(u.half_width) << ',' << number_or_empty(u.above) << ',' << number_or_empty(u.below)
            << ',' << number_or_empty(d.at) << ',' << number_or_empty(d.half_width) << ','
            << number_or_empty(d.below) << ',' << ramp.steps.size() << ',' << ramp.planned.size() << '\n';
@@ -164,7 +180,7 @@ int verdict(const Sweep& sweep) {
              << kPaperGammaC << ',' << ours << ',' << number_or_empty(u.half_width) << ',' << kOnsetTolerance << ','
              << judged << ',' << core_hours << '\n';
   }
-  const std::string onset = decided ? (all_agree ? "agrees" : "differs") : "not yet decided";
+  const std::string onset = !all_agree ? "differs" : decided ? "agrees" : "not yet decided";  // one ramp off decides
   // Seen on one ramp, it agrees; it differs only when every ramp has run and
   // some crossed both ways without it.
   const std::string hysteresis = !hysteresis_at.empty()                          ? "agrees"

@@ -64,11 +64,11 @@ struct DrawnRamp {
   std::string claim;  // whose sweep ran it
 };
 
-// The recorded ramps of a sweep at kDepth (none if its summary is not written yet).
+// The planned ramps of a sweep at kDepth, with their recorded steps (none before its summary is written).
 void add_ramps(const Sweep& sweep, std::vector<DrawnRamp>& to) {
   const std::string summary = sweep.out_dir + "/summary.csv";
-  if (!std::filesystem::exists(summary)) return;
-  for (Ramp& r : read_ramps(sweep, CsvTable::read(summary)))
+  const CsvTable rows = std::filesystem::exists(summary) ? CsvTable::read(summary) : CsvTable();
+  for (Ramp& r : read_ramps(sweep, rows))
     if (std::abs(r.depth - kDepth) < 0.01) to.push_back({std::move(r), sweep.claim});
 }
 

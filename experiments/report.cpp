@@ -290,7 +290,9 @@ std::string sweep_points(const std::string& sweep_file, const std::string& summa
   };
   // Each [[points]] group apart (a group is the product of its lists), with its seeds.
   std::vector<std::string> groups;
-  for (int g = 0;; ++g) {
+  int last_group = -1;
+  for (const SweepPoint& pt : s.points) last_group = std::max(last_group, pt.group);
+  for (int g = 0; g <= last_group; ++g) {
     std::vector<std::string> keys;                             // in order of first appearance
     std::map<std::string, std::vector<std::string>> values;  // distinct
     std::set<std::uint64_t> seeds;
@@ -303,7 +305,7 @@ std::string sweep_points(const std::string& sweep_file, const std::string& summa
         if (std::find(v.begin(), v.end(), value) == v.end()) v.push_back(value);
       }
     }
-    if (seeds.empty()) break;
+    if (seeds.empty()) continue;
     std::string text;
     for (const std::string& key : keys) {
       auto& v = values[key];
@@ -497,8 +499,9 @@ void shallow_flights(std::ostream& md, const std::string& root) {
   std::vector<std::string> against;  // the flat panels with t_d <= t_g
   for (std::size_t r = 0; r < s.rows(); ++r) {
     const std::optional<std::size_t> k = c.find("panel", s.cell(r, "panel"));
-    if (!k || c.cell(*k, "pattern") != "flat" || std::abs(s.number(r, "periods_between_collisions") - 1.0) > 0.25)
-      continue;
+    if (!k || c.cell(*k, "pattern") != "flat" || s.cell(r, "td_over_T").empty() || s.cell(r, "tg_over_T").empty() ||
+        std::abs(s.number(r, "periods_between_collisions") - 1.0) > 0.25)
+      continue;  // not flat, or no whole flight
     ++flat;
     if (s.number(r, "td_over_T") > s.number(r, "tg_over_T")) ++longer;
     else against.push_back(s.cell(r, "panel"));
@@ -508,7 +511,8 @@ void shallow_flights(std::ostream& md, const std::string& root) {
      << " have t_d > t_g, which the mechanism asks of a flat layer";
   for (std::size_t k = 0; k < against.size(); ++k)
     md << (k == 0 ? "; in " : k + 1 == against.size() ? " and " : ", ") << against[k];
-  md << (against.empty() ? "" : " the layer falls longer than it rises") << ".\n\n";
+  md << (against.empty() ? "" : " the bottom takes longer from its apogee to the landing than from the landing to it")
+     << ".\n\n";
 }
 
 // The paper's scaling tried as a cheap stand-in: Figure 1's drives at half the

@@ -537,12 +537,15 @@ TEST(Sweep, GammaCJudgesARampNotYetRunAsNotYetDecided) {
 
 // The simulated marginal trajectory: t_d - t_g = 2 (rest + rise) - 1 of the
 // hand-made traces (to their sampling, 1/64 T), +0.1 T at Gamma = 2.2 and
-// -0.3 T at 3.0, turns at 2.4, within 5 % of pi^2/4; positive at both steps,
-// it has not turned yet.
+// -0.3 T at 3.0, turns at 2.4, within 5 % of pi^2/4. Positive up to the top
+// (3.0), it lies above it: differs, whatever the down leg's step does;
+// positive at the first step alone, it has not turned yet.
 TEST(Sweep, GammaCFindsTheMarginalTrajectoryWhereTdMinusTgTurnsGoingUp) {
   const auto row = [](const std::vector<std::pair<double, double>>& flights) {
     TempFolder dir;
-    write(dir.str("verdict.csv"), gamma_c_verdict_file({"flat", "squares"}, flights));
+    const std::vector<std::string> patterns = {"flat", "squares", "flat"};
+    write(dir.str("verdict.csv"),
+          gamma_c_verdict_file(std::vector<std::string>(patterns.begin(), patterns.begin() + flights.size()), flights));
     const CsvTable t = CsvTable::read(dir.str("verdict.csv"));
     const std::optional<std::size_t> r =
         t.find("statement", "t_d = t_g (the marginal trajectory) going up at f* = 0.44 and N = 5.42");
@@ -552,8 +555,11 @@ TEST(Sweep, GammaCFindsTheMarginalTrajectoryWhereTdMinusTgTurnsGoingUp) {
   const auto [turns, agrees] = row({{0.1, 0.45}, {0.0, 0.35}});
   EXPECT_NEAR(std::stod(turns), 2.4, 0.8 * 2.0 / 64.0 / 0.4);  // the sampling's shift of either step's t_d - t_g
   EXPECT_EQ(agrees, "agrees");
-  const auto [positive, undecided] = row({{0.2, 0.4}, {0.1, 0.45}});
-  EXPECT_NE(positive.find("no sign change yet"), std::string::npos) << positive;
+  const auto [above, differs] = row({{0.2, 0.4}, {0.1, 0.45}, {0.0, 0.35}});
+  EXPECT_EQ(above.rfind("above 3.0", 0), 0u) << above;
+  EXPECT_EQ(differs, "differs");
+  const auto [positive, undecided] = row({{0.2, 0.4}});
+  EXPECT_EQ(positive.rfind("no sign change yet", 0), 0u) << positive;
   EXPECT_EQ(undecided, "not yet decided");
 }
 
@@ -703,6 +709,19 @@ TEST(Ramps, AStateLastingBelowItsOnsetComingDownIsHysteretic) {
   EXPECT_EQ(hysteretic(climbing, kPatterned), std::nullopt);
   const Ramp never = hand_made_ramp(planned, {"flat", "flat", "flat", "flat", "flat"});
   EXPECT_EQ(hysteretic(never, kPatterned), std::nullopt);
+  // Legs of other steps: up by 0.5 (absent at 2.0, present from 2.5), down by
+  // 0.4 to 2.2 and 1.8. Present at 2.2 coming down says nothing (2.2 was not
+  // run going up); present at 1.8 is hysteresis.
+  const std::vector<double> uneven = {2.0, 2.5, 3.0, 2.6, 2.2, 1.8};
+  EXPECT_EQ(hysteretic(hand_made_ramp(uneven, {"flat", "squares", "squares", "squares", "squares", "flat"}),
+                       kPatterned),
+            std::nullopt);
+  EXPECT_EQ(hysteretic(hand_made_ramp(uneven, {"flat", "squares", "squares", "squares", "squares", "squares"}),
+                       kPatterned),
+            true);
+  EXPECT_EQ(hysteretic(hand_made_ramp(uneven, {"flat", "squares", "squares", "squares", "flat", "flat"}),
+                       kPatterned),
+            false);  // its last step with them coming down, 2.6, at or above the 2.5 where they appeared
 }
 
 // A crossing agrees when its midpoint lies within the tolerance and differs

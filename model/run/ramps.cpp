@@ -92,9 +92,17 @@ Onset onset_coming_down(const Ramp& ramp, const StepTest& has) {
 std::optional<bool> hysteretic(const Ramp& ramp, const StepTest& has) {
   const Onset up = onset_going_up(ramp, has), down = onset_coming_down(ramp, has);
   if (!up.found()) return std::nullopt;
-  if (down.found()) return down.at < up.at;
-  // No step down has lost the state yet: it lasts below its onset once a step there is recorded.
-  if (ramp.up_complete() && has(ramp.down().front()) && ramp.steps.back().gamma < up.at) return true;
+  // Going up the state was absent at `without` and present from `with`; the
+  // legs' steps need not be the same, so a Gamma between the two says nothing.
+  const double without = up.at - up.half_width, with = up.at + up.half_width;
+  if (down.found()) {
+    const double last_with = down.at + down.half_width;  // coming down
+    if (last_with <= without) return true;
+    if (last_with >= with) return false;
+    return std::nullopt;
+  }
+  // No step down has lost the state yet: it lasts below its onset once a step at or below `without` has it.
+  if (ramp.up_complete() && has(ramp.down().front()) && ramp.steps.back().gamma <= without) return true;
   return std::nullopt;
 }
 
@@ -110,7 +118,7 @@ OnsetVerdict judge_onset(const Ramp& ramp, const Onset& onset, double paper, dou
     return {"above " + fixed(onset.above, 1), onset.above > paper + tolerance ? "differs" : "not yet decided"};
   if (!std::isnan(onset.below))
     return {"below " + fixed(onset.below, 1), onset.below < paper - tolerance ? "differs" : "not yet decided"};
-  return {"", "not yet decided"};
+  return {"not crossed yet", "not yet decided"};
 }
 
 }  // namespace granular

@@ -71,13 +71,15 @@ struct Onset {
 Onset onset_going_up(const Ramp& ramp, const StepTest& has);
 Onset onset_coming_down(const Ramp& ramp, const StepTest& has);
 
-// Whether the state, once it has appeared going up, lasts below that onset
-// coming down: nothing while the ramp cannot tell (no crossing going up, or
-// the down leg not yet past it).
+// Whether the state, once it has appeared going up, lasts coming down to a
+// step at or below the last one up without it (yes), or is lost at or above
+// the first one up with it (no): nothing while the ramp cannot tell (no
+// crossing going up, the down leg not yet past it, or a down leg whose steps
+// fall between the up leg's).
 std::optional<bool> hysteretic(const Ramp& ramp, const StepTest& has);
 
 // An onset going up against the paper's value, as a verdict's cells: ours (the
-// crossing, "above G" or "below G", "not run", or empty) and agrees / differs /
+// crossing, "above G" or "below G", "not run" or "not crossed yet") and agrees / differs /
 // not yet decided. A crossing agrees when its midpoint lies within the
 // tolerance and differs when its whole step does not; a step that straddles
 // the tolerance's edge decides nothing, nor does a bound that does not lie
