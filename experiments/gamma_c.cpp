@@ -56,8 +56,55 @@ constexpr double kPaperGammaC = std::numbers::pi * std::numbers::pi / 4.0;
 constexpr double kOnsetTolerance = 0.3;  // a step and a half of the ramps' 0.2
 constexpr double kCenteredWithin = 0.05;  // T: 5 % of the time between collisions (0.1 T of 2T at f/4, gamma_c2)
 
+// A step of a ramp's up leg whose layer trace lands every cycle.
+struct TracedStep {
+  std::size_t step;        // its place in the ramp
+  double gamma, d, error;  // t_d - t_g and its standard error, T
+};
+
+// The simulated marginal trajectory's verdict row for one ramp, from its
+// traced up-leg steps (in order).
+// The first step up where t_d - t_g turns from positive to not, linear between
+// it and the step before (adjacent steps of the ramp, both traced); or, with no
+// turn, a bound beyond the traced steps as the onsets have.
+std::string marginal_trajectory_row(const Ramp& ramp, const std::vector<TracedStep>& up, double core_hours) {
+  const double tolerance = theory::kHeuristicTolerance * kPaperGammaC;
+  std::string ours = "no sign change yet: t_d - t_g " + fixed(up.front().d, 3) + " to " + fixed(up.back().d, 3) +
+                     " T over Gamma = " + fixed(up.front().gamma, 1) + " to " + fixed(up.back().gamma, 1);
+  std::string uncertainty, judged = "not yet decided";
+  bool turned = false;
+  for (std::size_t k = 1; k < up.size(); ++k) {
+    const TracedStep &a = up[k - 1], &b = up[k];
+    if (!(a.d > 0.0 && b.d <= 0.0)) continue;
+    turned = true;
+    if (b.step != a.step + 1) {  // a step between them untraced or not landing every cycle
+      ours = "turns between Gamma = " + fixed(a.gamma, 1) + " and " + fixed(b.gamma, 1) + " (steps between untraced)";
+      break;
+    }
+    const double span = b.gamma - a.gamma, gap = a.d - b.d, at = a.gamma + span * a.d / gap;
+    const double error = span / (gap * gap) * std::hypot(b.d * a.error, a.d * b.error);
+    ours = fixed(at, 3), uncertainty = std::isfinite(error) ? fixed(error, 3) : "";
+    judged = std::abs(at - kPaperGammaC) <= tolerance ? "agrees" : "differs";
+    break;
+  }
+  if (!turned && up.front().d <= 0.0) {
+    ours = "below " + fixed(up.front().gamma, 1) + " (t_d - t_g " + fixed(up.front().d, 3) + " T at the first traced step)";
+    judged = up.front().gamma < kPaperGammaC - tolerance ? "differs" : "not yet decided";
+  } else if (!turned && ramp.up_complete() && up.back().step + 1 == ramp.up().size()) {
+    ours = "above " + fixed(up.back().gamma, 1) + " (" + ours.substr(std::string("no sign change yet: ").size()) + ")";
+    judged = up.back().gamma > kPaperGammaC + tolerance ? "differs" : "not yet decided";
+  }
+  std::printf("t_d = t_g going up at f* = %.2f: %s (%s)\n", ramp.f_star, ours.c_str(), judged.c_str());
+  std::ostringstream row;
+  row << "t_d = t_g (the marginal trajectory) going up at f* = " << ramp.f_star << " and N = " << fixed(ramp.depth, 2)
+      << ',' << kPaperGammaC << ',' << ours << ',' << uncertainty << ',' << fixed(tolerance, 3) << ',' << judged << ','
+      << core_hours << '\n';
+  return row.str();
+}
+
 // t_d against t_g in each recorded step with a layer trace whose layer lands
-// every cycle: writes mechanism.csv and the two statements' rows.
+// every cycle: writes mechanism.csv, each ramp's marginal trajectory row and
+// the two statements' rows.
 void mechanism(const Sweep& sweep, const std::vector<Ramp>& ramps, double core_hours, std::ostream& verdicts) {
   std::ostringstream m;
   m << "# t_d and t_g of the layer bottom in each recorded step with a layer trace that lands every cycle "
@@ -67,11 +114,7 @@ void mechanism(const Sweep& sweep, const std::vector<Ramp>& ramps, double core_h
   int flat = 0, flat_ok = 0, patterns = 0, patterns_ok = 0;
   std::ostringstream marginal;  // the rows of the simulated marginal trajectory, one per ramp traced going up
   for (const Ramp& ramp : ramps) {
-    struct Traced {
-      std::size_t step;
-      double gamma, d, error;  // t_d - t_g and its standard error, T
-    };
-    std::vector<Traced> up;
+    std::vector<TracedStep> up;
     for (std::size_t k = 0; k < ramp.steps.size(); ++k) {
       const RampStep& step = ramp.steps[k];
       const std::string path = point_paths(sweep.out_dir, step.point).trace;
@@ -86,40 +129,7 @@ void mechanism(const Sweep& sweep, const std::vector<Ramp>& ramps, double core_h
       if (patterned(step.pattern)) ++patterns, patterns_ok += std::abs(f.td_minus_tg) <= kCenteredWithin;
       if (k < ramp.up().size()) up.push_back({k, step.gamma, f.td_minus_tg, f.td_minus_tg_error});
     }
-    if (up.empty()) continue;
-    // The first step up where t_d - t_g turns from positive to not, linear
-    // between it and the step before (adjacent steps of the ramp, both traced);
-    // or, with no turn, a bound beyond the traced steps as the onsets have.
-    const double tolerance = theory::kHeuristicTolerance * kPaperGammaC;
-    std::string ours = "no sign change yet: t_d - t_g " + fixed(up.front().d, 3) + " to " + fixed(up.back().d, 3) +
-                       " T over Gamma = " + fixed(up.front().gamma, 1) + " to " + fixed(up.back().gamma, 1);
-    std::string uncertainty, judged = "not yet decided";
-    bool turned = false;
-    for (std::size_t k = 1; k < up.size(); ++k) {
-      const Traced &a = up[k - 1], &b = up[k];
-      if (!(a.d > 0.0 && b.d <= 0.0)) continue;
-      turned = true;
-      if (b.step != a.step + 1) {  // a step between them untraced or not landing every cycle
-        ours = "turns between Gamma = " + fixed(a.gamma, 1) + " and " + fixed(b.gamma, 1) + " (steps between untraced)";
-        break;
-      }
-      const double span = b.gamma - a.gamma, gap = a.d - b.d, at = a.gamma + span * a.d / gap;
-      const double error = span / (gap * gap) * std::hypot(b.d * a.error, a.d * b.error);
-      ours = fixed(at, 3), uncertainty = std::isfinite(error) ? fixed(error, 3) : "";
-      judged = std::abs(at - kPaperGammaC) <= tolerance ? "agrees" : "differs";
-      break;
-    }
-    if (!turned && up.front().d <= 0.0) {
-      ours = "below " + fixed(up.front().gamma, 1) + " (t_d - t_g " + fixed(up.front().d, 3) + " T at the first traced step)";
-      judged = up.front().gamma < kPaperGammaC - tolerance ? "differs" : "not yet decided";
-    } else if (!turned && ramp.up_complete() && up.back().step + 1 == ramp.up().size()) {
-      ours = "above " + fixed(up.back().gamma, 1) + " (" + ours.substr(std::string("no sign change yet: ").size()) + ")";
-      judged = up.back().gamma > kPaperGammaC + tolerance ? "differs" : "not yet decided";
-    }
-    marginal << "t_d = t_g (the marginal trajectory) going up at f* = " << ramp.f_star << " and N = "
-             << fixed(ramp.depth, 2) << ',' << kPaperGammaC << ',' << ours << ',' << uncertainty << ','
-             << fixed(tolerance, 3) << ',' << judged << ',' << core_hours << '\n';
-    std::printf("t_d = t_g going up at f* = %.2f: %s (%s)\n", ramp.f_star, ours.c_str(), judged.c_str());
+    if (!up.empty()) marginal << marginal_trajectory_row(ramp, up, core_hours);
   }
   write_text_atomically(sweep.out_dir + "/mechanism.csv", m.str());
   verdicts << marginal.str();
