@@ -238,6 +238,13 @@ void embedded(std::ostream& md, const std::string& title, const std::string& pat
   md << what << " `" << path << "`:\n\n```\n" << file_text(path) << "```\n\n";
 }
 
+// Items as prose lists them: "a", "a and b", "a, b and c".
+std::string listed(const std::vector<std::string>& items) {
+  std::string text;
+  for (std::size_t k = 0; k < items.size(); ++k) text += (k == 0 ? "" : k + 1 == items.size() ? " and " : ", ") + items[k];
+  return text;
+}
+
 // The caps the recorded points ran with, where they differ from the sweep's
 // present one (a cap changed after some points ran): " (its recorded points
 // ran with caps of 150 and 300)", or nothing.
@@ -248,11 +255,9 @@ std::string recorded_caps(const Sweep& s, const std::string& summary) {
   std::set<long long> caps;
   for (std::size_t r = 0; r < t.rows(); ++r) caps.insert(std::llround(t.number(r, "cap")));
   if (caps.empty() || (caps.size() == 1 && *caps.begin() == s.points.front().scene.cycles)) return "";
-  const std::vector<long long> list(caps.begin(), caps.end());
-  std::string text = " (its recorded points ran with caps of ";
-  for (std::size_t k = 0; k < list.size(); ++k)
-    text += (k == 0 ? "" : k + 1 == list.size() ? " and " : ", ") + std::to_string(list[k]);
-  return text + ")";
+  std::vector<std::string> list;
+  for (const long long cap : caps) list.push_back(std::to_string(cap));
+  return " (its recorded points ran with caps of " + listed(list) + ")";
 }
 
 // The engine's speed on Figure 1 scene (b) (make bench-b's table) against the
@@ -377,10 +382,7 @@ std::string sweep_points(const std::string& sweep_file, const std::string& summa
   if (const Scene* b = left_to_base({"layer.box"}))
     sets.push_back("L = " + number_or_empty(b->box) + " D" + elsewhere({"layer.box"}));
   sets.push_back("a cap of " + std::to_string(s.points.front().scene.cycles) + " cycles" + recorded_caps(s, summary));
-  text << "the base scene sets ";
-  for (std::size_t k = 0; k < sets.size(); ++k)
-    text << (k == 0 ? "" : k + 1 == sets.size() ? " and " : ", ") << sets[k];
-  text << ".";
+  text << "the base scene sets " << listed(sets) << ".";
   return text.str();
 }
 
@@ -509,9 +511,9 @@ void shallow_flights(std::ostream& md, const std::string& root) {
   if (flat == 0) return;
   md << "Of the shallow runs' flat panels that land every cycle, " << longer << " of " << flat
      << " have t_d > t_g, which the mechanism asks of a flat layer";
-  for (std::size_t k = 0; k < against.size(); ++k)
-    md << (k == 0 ? "; in " : k + 1 == against.size() ? " and " : ", ") << against[k];
-  md << (against.empty() ? "" : " the bottom takes longer from its apogee to the landing than from the landing to it")
+  md << (against.empty() ? ""
+                         : "; in " + listed(against) +
+                               " the bottom takes longer from its apogee to the landing than from the landing to it")
      << ".\n\n";
 }
 
