@@ -2,8 +2,8 @@
 // (Bizon et al. 1998, Figure 3 and "Transitions"), from ramps of Gamma up and
 // down at four f* (configs/sweeps/phase_diagram.toml), each step from the
 // final state of the one before, and, below them, the onset claim's ramps at
-// the same depth (configs/sweeps/gamma_c.toml, ROOT/gamma_c: Gamma 2.0 to 3.2
-// at three of the same f*), so that the plane's costliest steps, a dense layer
+// the same depth (configs/sweeps/gamma_c.toml, ROOT/gamma_c: Gamma 2.2 to 3.2
+// at three of the same f*, from 2.0 at 0.44), so that the plane's costliest steps, a dense layer
 // at low Gamma, are run once for both claims. Every step's class and wave
 // period go into diagram.csv, which figures/fig3.gp draws with the paper's
 // heuristic lines.
