@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <filesystem>
@@ -186,6 +187,55 @@ TEST_F(H5FileTest, DeflateLevelOutsideZeroToNineIsRejected) {
         message_of_failure([&] { file.write_dataset("d", values, {8}, {.compress = true, .deflate_level = 10}); });
     EXPECT_TRUE(contains(message, "deflate level 10")) << message;
     EXPECT_FALSE(file.has("d"));
+}
+
+// A height field like a point's: a standing wave of a few D plus noise in
+// every bit of the mantissa, which deflate alone cannot pack.
+std::vector<float> rough_field(std::size_t n) {
+    std::mt19937 noise(7);
+    std::uniform_real_distribution<float> jitter(-0.3F, 0.3F);
+    std::vector<float> field(n * n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j)
+            field[i * n + j] = 6.0F + 2.0F * std::sin(0.3F * static_cast<float>(i)) *
+                                          std::cos(0.3F * static_cast<float>(j)) + jitter(noise);
+    return field;
+}
+
+TEST_F(H5FileTest, FloatsKeptToFixedDecimalsReadBackWithinHalfTheLastDecimalInFewerBytes) {
+    const std::size_t n = 120;
+    const std::vector<float> field = rough_field(n);
+    const std::string exact_path = scratch.str("exact.h5");
+    const std::string kept_path = scratch.str("kept.h5");
+    H5File::create(exact_path).write_dataset<float>("h", field, {n, n}, {.compress = true, .deflate_level = 6});
+    H5File::create(kept_path).write_dataset<float>("h", field, {n, n},
+                                                   {.compress = true, .deflate_level = 6, .decimals = 3});
+    const std::vector<float> kept = H5File::open_read(kept_path).read_dataset<float>("h").values;
+    ASSERT_EQ(kept.size(), field.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < field.size(); ++k)
+        worst = std::max(worst, std::abs(static_cast<double>(kept[k]) - static_cast<double>(field[k])));
+    // Half a unit of the third decimal, and the float's own rounding at 8.
+    EXPECT_LE(worst, 0.5e-3 + 1e-6);
+    EXPECT_GT(worst, 0.0);  // it is lossy: the test would pass vacuously otherwise
+    EXPECT_LT(fs::file_size(kept_path) * 10, fs::file_size(exact_path) * 6);
+}
+
+TEST_F(H5FileTest, FixedDecimalsOutsideTheirUseAreRejectedNamingTheField) {
+    H5File file = H5File::create(scratch.str("decimals.h5"));
+    const std::vector<double> values(8, 1.0);
+    const std::vector<std::int64_t> counts(8, 1);
+    std::vector<double> with_nan = values;
+    with_nan[3] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(contains(message_of_failure([&] { file.write_dataset("i", counts, {8}, {.compress = true, .decimals = 3}); }),
+                         "floating-point datasets only"));
+    EXPECT_TRUE(contains(message_of_failure([&] { file.write_dataset("u", values, {8}, {.decimals = 3}); }),
+                         "compressed datasets only"));
+    EXPECT_TRUE(contains(message_of_failure([&] { file.write_dataset("r", values, {8}, {.compress = true, .decimals = 10}); }),
+                         "decimals 10 is outside 0..9"));
+    EXPECT_TRUE(contains(message_of_failure([&] { file.write_dataset("n", with_nan, {8}, {.compress = true, .decimals = 3}); }),
+                         "must be finite"));
+    for (const char* name : {"i", "u", "r", "n"}) EXPECT_FALSE(file.has(name)) << name;
 }
 
 TEST_F(H5FileTest, ScalarAndEmptyDatasetsRoundTrip) {

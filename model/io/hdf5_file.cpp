@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -304,6 +305,15 @@ void H5File::write_dataset(const std::string& dataset_path, std::span<const T> v
     if (has(dataset_path)) fail(where, "an object already exists at this path; datasets are never overwritten");
     if (options.compress && (options.deflate_level < 0 || options.deflate_level > 9))
         fail(where, "deflate level " + std::to_string(options.deflate_level) + " is outside 0..9");
+    if (options.decimals) {
+        if (!std::is_floating_point_v<T>) fail(where, "decimals apply to floating-point datasets only");
+        if (!options.compress) fail(where, "decimals apply to compressed datasets only");
+        if (*options.decimals < 0 || *options.decimals > 9)
+            fail(where, "decimals " + std::to_string(*options.decimals) + " is outside 0..9");
+        if constexpr (std::is_floating_point_v<T>)
+            for (const T v : values)
+                if (!std::isfinite(v)) fail(where, "a value kept to fixed decimals must be finite");
+    }
 
     const std::vector<hsize_t> extents(shape.begin(), shape.end());
     DataspaceHandle space(checked(shape.empty() ? H5Screate(H5S_SCALAR)
@@ -317,9 +327,18 @@ void H5File::write_dataset(const std::string& dataset_path, std::span<const T> v
         const std::vector<hsize_t> chunk = chunk_extents(extents, sizeof(T));
         checked(H5Pset_chunk(creation.get(), static_cast<int>(chunk.size()), chunk.data()), where,
                 "cannot set chunking");
-        // Shuffle groups the bytes of equal significance, which is what lets
-        // deflate compress slowly varying numbers well.
-        checked(H5Pset_shuffle(creation.get()), where, "cannot enable shuffle filter");
+        if (options.decimals) {
+            // Scale-offset stores round(v * 10^decimals) minus the chunk's
+            // minimum in as few bits as the chunk's range needs.
+            if (H5Zfilter_avail(H5Z_FILTER_SCALEOFFSET) <= 0)
+                fail(where, "this HDF5 library has no scale-offset filter");
+            checked(H5Pset_scaleoffset(creation.get(), H5Z_SO_FLOAT_DSCALE, *options.decimals), where,
+                    "cannot enable scale-offset filter");
+        } else {
+            // Shuffle groups the bytes of equal significance, which is what lets
+            // deflate compress slowly varying numbers well.
+            checked(H5Pset_shuffle(creation.get()), where, "cannot enable shuffle filter");
+        }
         checked(H5Pset_deflate(creation.get(), static_cast<unsigned>(options.deflate_level)), where,
                 "cannot enable deflate filter");
     }

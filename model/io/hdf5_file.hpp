@@ -10,7 +10,9 @@
 // - Datasets are dense arrays of one of the H5Element types, stored in the
 //   file with exactly that element type and shape, optionally chunked and
 //   compressed. Readers never need to know how a dataset was stored. A dataset
-//   may carry its unit as the string attribute "unit" (units.hpp's spellings).
+//   of floats may instead be kept to a fixed number of decimals (lossy, and
+//   said so where it is asked for); every other dataset round-trips exactly.
+//   A dataset may carry its unit as the string attribute "unit" (units.hpp's spellings).
 // - Reading checks the stored element type (class, width, signedness) against
 //   the requested one and refuses to convert, so a double is never silently
 //   read as an integer or vice versa, and doubles round-trip bit for bit.
@@ -29,6 +31,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -61,6 +64,11 @@ struct DatasetOptions {
     // arrays cannot be chunked and are always stored contiguously.
     bool compress = false;
     int deflate_level = 4;  // 0 (fastest) .. 9 (smallest)
+    // If set (compressed floats only), each value is kept to this many decimals
+    // (0 .. 9) by HDF5's scale-offset filter before deflate: a height field kept
+    // to 1e-3 D packs into about half the bytes of its float32. Values must be
+    // finite; what is read back lies within half a unit of the last decimal.
+    std::optional<int> decimals = {};
     // If not empty, stored as the dataset's string attribute "unit".
     std::string_view unit = {};
 };

@@ -78,7 +78,8 @@ class FolderLock {
 // ---- What a point writes, from its record (each file written atomically) ----
 
 // The kept fields of the last `cycles` cycles at every field phase (HDF5,
-// deflated float32: /heights [samples, n, n] in D, /sample, /time), with the
+// float32 kept to 1e-3 D and deflated: /heights [samples, n, n] in D, /sample,
+// /time), with the
 // scene and the record's geometry as attributes; `label` names the point.
 void write_recent_fields(const std::string& path, const std::string& label, const Scene& scene,
                          const LayerRecord& record, std::int64_t cycles);
