@@ -80,6 +80,30 @@ TEST(Spectrum, NoisyHexagonsGiveLambdaWithin3PercentAndHexagons) {
   expect_family({0.0, 120.0, 240.0}, Pattern::hexagons, 300);
 }
 
+// Why a box must hold three wavelengths before Figure 2 judges its lambda
+// (kMinWavelengthsPerBox in experiments/fig2.cpp): the refinement's annulus
+// leaves out |m| < 1.5, so a wave longer than about L / 3 is read short, and
+// more so the longer it is. Squares at 0 and 17 deg, noise 20 %.
+TEST(Spectrum, WavesLongerThanAThirdOfTheBoxAreReadShortBeyondTheTolerance) {
+  const auto read_short = [](double wavelength, double orientation) {
+    const HeightField field =
+        plane_wave_field(100.0, wavelength, {orientation, orientation + 90.0}, {0.4, 1.1}, 1.0, 0.2, 17);
+    const PatternObservables observed = measure_pattern(field);
+    EXPECT_TRUE(observed.wavelength.found);
+    return -relative_wavelength_error(observed, wavelength);
+  };
+  for (double orientation : {0.0, 17.0}) {
+    SCOPED_TRACE(testing::Message() << "orientation " << orientation);
+    const double at_three = read_short(100.0 / 3.0, orientation);
+    const double at_two_and_a_half = read_short(100.0 / 2.5, orientation);
+    const double at_two = read_short(100.0 / 2.0, orientation);
+    EXPECT_GT(at_three, 0.0);
+    EXPECT_LT(at_three, kWavelengthTolerance);
+    EXPECT_GT(at_two_and_a_half, at_three);
+    EXPECT_GT(at_two, 0.08);  // L / 2 reads about 44 D in L = 100 D
+  }
+}
+
 TEST(Spectrum, SymmetryMeasuresTakeTheirIdealValuesForEachPattern) {
   const auto q_of = [](std::vector<double> directions) {
     return measure_pattern(plane_wave_field(100.0, 9.3, directions, {}, 1.0, 0.0, 1)).symmetry;

@@ -20,8 +20,7 @@
 //   1. peak shell s* = argmax of the shell mean over s >= kFirstResolvedShell = 2.
 //      Rule: shells 0 and 1 are ignored, because the Hann window spreads the
 //      zero mode over |m| < 2 (its main lobe is +-2 bins wide), so any residual
-//      mean or wall-to-wall tilt appears there; the longest wavelength that can
-//      be measured is therefore about L / 1.5.
+//      mean or wall-to-wall tilt appears there.
 //   2. refinement below the bin spacing: c = sum P |m| / sum P over the annulus
 //      | |m| - c | <= kPeakRegionHalfWidthBins (= 2.5, the Hann main lobe plus half
 //      a bin), starting from c = s* and re-centred kPeakRefinementIterations times.
@@ -30,7 +29,11 @@
 //      20 % noise): centroid error <= 0.9 %, parabola up to 5 % (an oblique peak
 //      falls on few modes, so the shell mean is lumpy). The centroid is biased
 //      LOW in lambda (the annulus holds more modes on its outer side): about
-//      -0.1 % at L/10, -0.3 % at L/7, -0.8 % at L/4.7, -2.5 % at L/3.
+//      -0.1 % at L/10, -0.3 % at L/7, -0.8 % at L/4.7, -2.5 % at L/3; and
+//      beyond L/3, where the annulus meets the ignored shells, fast: squares
+//      in L = 100 read -3.5 % at L/2.5 and -12 % at L/2, and L/1.5 reads as
+//      L/2.1. So lambda is measured faithfully up to about L/3 (the test
+//      WavesLongerThanAThirdOfTheBoxAreReadShortBeyondTheTolerance).
 //   k = 2 pi c / L, lambda = 2 pi / k. found = false (k = 0, lambda = inf) if
 //   the peak shell's mean power is below kNegligiblePowerFraction (1e-12, an
 //   amplitude ratio of 1e-6) of the total power: e.g. a constant field, whose
