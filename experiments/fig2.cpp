@@ -13,8 +13,9 @@
 // fewer than kMinWavelengthsPerBox wavelengths (box-bound: drawn, open, but not
 // judged), because our own boxes move lambda well before L/2 (data/box_size:
 // at 2.3 to 2.6 wavelengths per box, lambda is 19 to 46 % off its L = 100 D
-// value) and the spectrum reads such waves short (spectrum.hpp: -12 % at L/2). Where a depth and f* were run in more than one box, the widest box's
-// rows stand for it and the narrower ones are superseded (counted, not drawn):
+// value) and the spectrum reads such waves short (spectrum.hpp: -12 % at L/2).
+// Where a depth and f* were run in more than one box, the widest box's rows
+// stand for it and the narrower ones are superseded (counted, not drawn):
 // the wider box is the one whose lambda the box does not set. Flat points are
 // left out and counted. The wavelength settles long
 // before the class does: in the paper-scale Figure 1 panels lambda* is within

@@ -12,7 +12,8 @@
 //   compressed. Readers never need to know how a dataset was stored. A dataset
 //   of floats may instead be kept to a fixed number of decimals (lossy, and
 //   said so where it is asked for); every other dataset round-trips exactly.
-//   A dataset may carry its unit as the string attribute "unit" (units.hpp's spellings).
+//   A dataset may carry its unit as the string attribute "unit" (units.hpp's
+//   spellings).
 // - Reading checks the stored element type (class, width, signedness) against
 //   the requested one and refuses to convert, so a double is never silently
 //   read as an integer or vice versa, and doubles round-trip bit for bit.
