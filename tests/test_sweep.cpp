@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -171,6 +172,29 @@ TEST(Sweep, RunsAPointRecordsItsRowAndAResumedPointEndsAsAnUninterruptedOne) {
   EXPECT_EQ(fields.read_attribute<std::string>("/time", "unit"), "sqrt(D/g)");
   EXPECT_EQ(fields.read_attribute<std::string>("/sample", "unit"), "1");
   EXPECT_EQ(fields.datasets().size(), 3u);
+  // They are the checkpoint's kept fields at their samples, to the point's
+  // rounding of 0.005 D (kept to 1e-2 D), and not all of them exactly.
+  {
+    const H5File checkpoint = H5File::open_read(checkpoint_path(point_paths(whole, whole.points[0]).folder));
+    const std::vector<std::int64_t> kept = checkpoint.read_dataset<std::int64_t>("/layer/fields/sample").values;
+    const std::vector<float> exact = checkpoint.read_dataset<float>("/layer/fields/heights").values;
+    const std::vector<std::int64_t> samples = fields.read_dataset<std::int64_t>("/sample").values;
+    const ShapedArray<float> heights = fields.read_dataset<float>("/heights");
+    ASSERT_EQ(heights.shape.size(), 3u);
+    ASSERT_FALSE(samples.empty());
+    const std::size_t cells = heights.shape[1] * heights.shape[2];
+    double worst = 0.0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const auto at = std::find(kept.begin(), kept.end(), samples[k]);
+      ASSERT_NE(at, kept.end()) << "sample " << samples[k];
+      const std::size_t j = static_cast<std::size_t>(at - kept.begin());
+      for (std::size_t c = 0; c < cells; ++c)
+        worst = std::max(worst, std::abs(static_cast<double>(heights.values[k * cells + c]) -
+                                         static_cast<double>(exact[j * cells + c])));
+    }
+    EXPECT_LE(worst, 0.005 + 1e-5);
+    EXPECT_GT(worst, 0.0);
+  }
 
   // The same point in two sessions: 2 cycles, then on to its cap of 4.
   const Sweep split = load_sweep(f.sweep, "paper", f.dir.str("split"));

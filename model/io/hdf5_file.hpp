@@ -67,7 +67,7 @@ struct DatasetOptions {
     int deflate_level = 4;  // 0 (fastest) .. 9 (smallest)
     // If set (compressed floats only), each value is kept to this many decimals
     // (0 .. 9) by HDF5's scale-offset filter before deflate: a height field kept
-    // to 1e-3 D packs into about half the bytes of its float32. Values must be
+    // to 1e-2 D packs into under half the bytes of its float32. Values must be
     // finite; what is read back lies within half a unit of the last decimal.
     std::optional<int> decimals = {};
     // If not empty, stored as the dataset's string attribute "unit".

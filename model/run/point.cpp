@@ -44,10 +44,11 @@ void write_fields(const std::string& path, const std::string& label, const Scene
     const auto n = static_cast<std::size_t>(record.cells_per_side());
     f.write_dataset<std::int64_t>("/sample", samples, {samples.size()}, {.unit = unit::one});
     f.write_dataset<double>("/time", times, {times.size()}, {.unit = unit::time});
-    // A thousandth of a diameter is far below a field's cell-to-cell noise
-    // (tenths of D) and halves the committed file.
+    // A hundredth of a diameter (a rounding error of at most 0.005 D) is far
+    // below a field's cell-to-cell noise of tenths of D, and the committed file
+    // takes under half the bytes of the exact float32.
     f.write_dataset<float>("/heights", heights, {samples.size(), n, n},
-                           {.compress = true, .deflate_level = 6, .decimals = 3, .unit = unit::length});
+                           {.compress = true, .deflate_level = 6, .decimals = 2, .unit = unit::length});
     f.set_attribute("/", "panel", label);
     f.set_attribute("/", "scene", to_toml(scene));
     f.set_attribute("/", "samples_per_cycle", S);

@@ -78,7 +78,7 @@ class FolderLock {
 // ---- What a point writes, from its record (each file written atomically) ----
 
 // The kept fields of the last `cycles` cycles at every field phase (HDF5,
-// float32 kept to 1e-3 D and deflated: /heights [samples, n, n] in D, /sample,
+// float32 kept to 1e-2 D and deflated: /heights [samples, n, n] in D, /sample,
 // /time), with the
 // scene and the record's geometry as attributes; `label` names the point.
 void write_recent_fields(const std::string& path, const std::string& label, const Scene& scene,
