@@ -221,20 +221,19 @@ TEST_F(H5FileTest, FloatsKeptToFixedDecimalsReadBackWithinHalfTheLastDecimalInFe
     EXPECT_LT(fs::file_size(kept_path) * 10, fs::file_size(exact_path) * 6);
 }
 
-TEST_F(H5FileTest, FixedDecimalsOutsideTheirUseAreRejectedNamingTheField) {
+TEST_F(H5FileTest, FixedDecimalsOutsideTheirUseAreRejected) {
     H5File file = H5File::create(scratch.str("decimals.h5"));
     const std::vector<double> values(8, 1.0);
     const std::vector<std::int64_t> counts(8, 1);
     std::vector<double> with_nan = values;
     with_nan[3] = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_TRUE(contains(message_of_failure([&] { file.write_dataset("i", counts, {8}, {.compress = true, .decimals = 3}); }),
-                         "floating-point datasets only"));
-    EXPECT_TRUE(contains(message_of_failure([&] { file.write_dataset("u", values, {8}, {.decimals = 3}); }),
-                         "compressed datasets only"));
-    EXPECT_TRUE(contains(message_of_failure([&] { file.write_dataset("r", values, {8}, {.compress = true, .decimals = 10}); }),
-                         "decimals 10 is outside 0..9"));
-    EXPECT_TRUE(contains(message_of_failure([&] { file.write_dataset("n", with_nan, {8}, {.compress = true, .decimals = 3}); }),
-                         "must be finite"));
+    const auto failure = [&](const char* name, const auto& data, const DatasetOptions& options) {
+        return message_of_failure([&] { file.write_dataset(name, data, {8}, options); });
+    };
+    EXPECT_TRUE(contains(failure("i", counts, {.compress = true, .decimals = 3}), "floating-point datasets only"));
+    EXPECT_TRUE(contains(failure("u", values, {.decimals = 3}), "compressed datasets only"));
+    EXPECT_TRUE(contains(failure("r", values, {.compress = true, .decimals = 10}), "decimals 10 is outside 0..9"));
+    EXPECT_TRUE(contains(failure("n", with_nan, {.compress = true, .decimals = 3}), "must be finite"));
     for (const char* name : {"i", "u", "r", "n"}) EXPECT_FALSE(file.has(name)) << name;
 }
 

@@ -172,8 +172,8 @@ TEST(Sweep, RunsAPointRecordsItsRowAndAResumedPointEndsAsAnUninterruptedOne) {
   EXPECT_EQ(fields.read_attribute<std::string>("/time", "unit"), "sqrt(D/g)");
   EXPECT_EQ(fields.read_attribute<std::string>("/sample", "unit"), "1");
   EXPECT_EQ(fields.datasets().size(), 3u);
-  // They are the checkpoint's kept fields at their samples, to the point's
-  // rounding of 0.005 D (kept to 1e-2 D), and not all of them exactly.
+  // They are the checkpoint's kept fields at their samples, within half a unit
+  // of the point's last decimal, and not all of them exactly.
   {
     const H5File checkpoint = H5File::open_read(checkpoint_path(point_paths(whole, whole.points[0]).folder));
     const std::vector<std::int64_t> kept = checkpoint.read_dataset<std::int64_t>("/layer/fields/sample").values;
@@ -192,7 +192,7 @@ TEST(Sweep, RunsAPointRecordsItsRowAndAResumedPointEndsAsAnUninterruptedOne) {
         worst = std::max(worst, std::abs(static_cast<double>(heights.values[k * cells + c]) -
                                          static_cast<double>(exact[j * cells + c])));
     }
-    EXPECT_LE(worst, 0.005 + 1e-5);
+    EXPECT_LE(worst, 0.5 * std::pow(10.0, -kPointHeightDecimals) + 1e-5);
     EXPECT_GT(worst, 0.0);
   }
 

@@ -48,7 +48,10 @@ void write_fields(const std::string& path, const std::string& label, const Scene
     // below a field's cell-to-cell noise of tenths of D, and the committed file
     // takes under half the bytes of the exact float32.
     f.write_dataset<float>("/heights", heights, {samples.size(), n, n},
-                           {.compress = true, .deflate_level = 6, .decimals = 2, .unit = unit::length});
+                           {.compress = true,
+                            .deflate_level = 6,
+                            .decimals = kPointHeightDecimals,
+                            .unit = unit::length});
     f.set_attribute("/", "panel", label);
     f.set_attribute("/", "scene", to_toml(scene));
     f.set_attribute("/", "samples_per_cycle", S);

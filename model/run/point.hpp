@@ -83,6 +83,8 @@ class FolderLock {
 // scene and the record's geometry as attributes; `label` names the point.
 void write_recent_fields(const std::string& path, const std::string& label, const Scene& scene,
                          const LayerRecord& record, std::int64_t cycles);
+// The decimals (in D) a point's height fields are kept to.
+inline constexpr int kPointHeightDecimals = 2;
 // The kept fields at one field phase (oldest first), the same layout.
 void write_fields_at_phase(const std::string& path, const std::string& label, const Scene& scene,
                            const LayerRecord& record, std::int64_t phase);
